@@ -3,7 +3,7 @@
 // lag computation side by side with the SciPy implementation on the same signals.
 //
 //   bench_align_lag [--recordings 3750] [--jobs 2] [--python /usr/bin/python3] [--repeat 3]
-//                   [--other-columns values|zero]
+//                   [--other-columns values|zero] [--data DIR] [--table-only]
 //
 // Files are written in the paper's layout into a temporary folder: OpenFace CSVs as
 // FeatureExtraction -aus writes them (frame, face_id, timestamp, confidence, success, 17 AU
@@ -233,17 +233,24 @@ int main(int argc, char **argv)
 
     correlationCrossover();
     const std::vector<Take> recs = generate(count);
-    QTemporaryDir tmp;
+    // --data DIR keeps the generated files in DIR and reuses them on the next run (writing 2.8 GB
+    // takes longer than the measurement).
+    QTemporaryDir tmpDir;
+    const QString dataDir = option(QStringLiteral("--data"), QString());
+    const QDir root(dataDir.isEmpty() ? tmpDir.path() : dataDir);
     const bool otherValues = option(QStringLiteral("--other-columns"), QStringLiteral("values")) != QLatin1String("zero");
-    writeFiles(tmp.path(), recs, otherValues);
+    if (!QFileInfo::exists(root.filePath(QStringLiteral("complete"))) || dataDir.isEmpty()) {
+        writeFiles(root.path(), recs, otherValues);
+        QFile(root.filePath(QStringLiteral("complete"))).open(QIODevice::WriteOnly);
+    }
     qint64 bytes = 0, frames = 0;
     for (const Take &r : recs)
         frames += qint64(r.jaw.size() + r.au26.size());
-    QDirIterator it(tmp.path(), QDir::Files, QDirIterator::Subdirectories);
+    QDirIterator it(root.path(), QDir::Files, QDirIterator::Subdirectories);
     while (it.hasNext())
         bytes += QFileInfo(it.next()).size();
     std::printf("data set: %d recordings, %lld frames, %.1f MB of CSV (%s)\n", count, qlonglong(frames), bytes / 1e6,
-                qPrintable(tmp.path()));
+                qPrintable(root.path()));
 
     // 1. The lag table from the files: pairing, reading, lag, table text.
     // Wall seconds, and CPU seconds of the whole process (what the work costs when other
@@ -254,12 +261,12 @@ int main(int argc, char **argv)
         QElapsedTimer t;
         t.start();
         const std::clock_t c0 = std::clock();
-        const Pairing p = pairLagFiles(tmp.path() + QStringLiteral("/openface"), tmp.path() + QStringLiteral("/arkit"),
+        const Pairing p = pairLagFiles(root.path() + QStringLiteral("/openface"), root.path() + QStringLiteral("/arkit"),
                                        KeyPattern::paper(), paperArkitKeyPattern());
         LagBatchOptions o;
         o.jobs = jobs;
         const std::vector<LagRow> rows = computeLagTable(p.pairs, o);
-        writeLagTable(tmp.filePath(QStringLiteral("lag.csv")), rows);
+        writeLagTable(root.filePath(QStringLiteral("lag.csv")), rows);
         tableTimes.push_back(t.nsecsElapsed() / 1e9);
         tableCpu.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);
         rowsOk = size_t(std::count_if(rows.begin(), rows.end(), [](const LagRow &x) { return x.error.isEmpty(); }));
@@ -273,6 +280,9 @@ int main(int argc, char **argv)
     std::printf("lag table from files (%d jobs): median %.3f s wall, best %.3f s, over %d runs; %.3f CPU s; %zu rows\n",
                 jobs, median(tableTimes), *std::min_element(tableTimes.begin(), tableTimes.end()), repeat,
                 median(tableCpu), rowsOk);
+
+    if (args.contains(QStringLiteral("--table-only")))
+        return 0;
 
     // 2. The computation alone, on the signals in memory.
     std::vector<double> one, oneCpu, many;
@@ -292,7 +302,7 @@ int main(int argc, char **argv)
                 median(oneCpu), median(many), jobs);
 
     // 3. SciPy on the same signals, same process run.
-    const QString signalPath = tmp.filePath(QStringLiteral("signals.bin"));
+    const QString signalPath = root.filePath(QStringLiteral("signals.bin"));
     writeSignals(signalPath, recs);
     QProcess py;
     py.start(python, {QStringLiteral(AUBS_SOURCE_DIR "/tools/align/bench_lag_scipy.py"), signalPath});

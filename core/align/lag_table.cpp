@@ -102,8 +102,14 @@ LagRow computeLagRow(const LagPairFiles &pair, const LagBatchOptions &options)
     const qsizetype cut = arkitName.lastIndexOf(QLatin1Char('_'));  // the paper: rsplit("_", 1)[0]
     row.blendshapeScriptId = cut > 0 ? arkitName.left(cut) : QFileInfo(pair.arkitPath).completeBaseName();
     try {
-        const Track openFace = readTrack(pair.openFacePath);
-        const Track arkit = readTrack(pair.arkitPath);
+        // Only the channels the lag needs are parsed (2 of 61 in a capture), unless the whole
+        // aligned pair is exported.
+        ReadOptions read;
+        if (options.exportAlignedDir.isEmpty())
+            for (const ChannelPair &p : options.lag.pairs)
+                read.channels << p.reference << p.target;
+        const Track openFace = readTrack(pair.openFacePath, Format::Unknown, read);
+        const Track arkit = readTrack(pair.arkitPath, Format::Unknown, read);
         row.estimate = estimateLag(openFace, arkit, options.lag);
         row.outlier = std::abs(openFace.sampleCount() - arkit.sampleCount()) > kOutlierFrameDifference;
         if (!options.exportAlignedDir.isEmpty() && !row.outlier)

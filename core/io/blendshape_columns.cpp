@@ -79,12 +79,36 @@ BlendShapeColumns mapBlendShapeColumns(const QStringList &names, const QString &
     return out;
 }
 
+BlendShapeColumns keepOnly(BlendShapeColumns columns, const QStringList &keep)
+{
+    if (keep.isEmpty())
+        return columns;
+    std::vector<int> newIndex(size_t(columns.channels.size()), -1);
+    QStringList kept;
+    int rotations = 0;
+    for (qsizetype i = 0; i < columns.channels.size(); ++i) {
+        if (!keep.contains(columns.channels[i]))
+            continue;
+        newIndex[size_t(i)] = int(kept.size());
+        kept << columns.channels[i];
+        rotations += i >= columns.channels.size() - columns.rotationCount ? 1 : 0;
+    }
+    for (int &o : columns.outputOfInput)
+        o = o >= 0 ? newIndex[size_t(o)] : -1;
+    columns.projected = kept.size() < columns.channels.size();
+    columns.channels = kept;
+    columns.rotationCount = rotations;
+    return columns;
+}
+
 QStringList mappingNotes(const BlendShapeColumns &columns)
 {
     QStringList notes;
     notes << QCoreApplication::translate("aubs", "%1 blend shapes and %2 rotations mapped to canonical names")
                  .arg(columns.blendShapeCount())
                  .arg(columns.rotationCount);
+    if (columns.projected)
+        notes << QCoreApplication::translate("aubs", "only the channels asked for were read: %1").arg(columns.channels.join(QLatin1String(", ")));
     if (!columns.unmapped.isEmpty())
         notes << QCoreApplication::translate("aubs", "unmapped names left out: %1").arg(columns.unmapped.join(QLatin1String(", ")));
     if (!columns.ignored.isEmpty())

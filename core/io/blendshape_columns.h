@@ -21,12 +21,17 @@ struct BlendShapeColumns {
     QStringList missingBlendShapes;    // of the 52, those the input lacks
     int blendShapeCount() const { return int(channels.size()) - rotationCount; }
     int rotationCount = 0;
+    bool projected = false;            // keepOnly left some mapped channels out
 };
 
 // Maps names; empty entries are not channels (columns the caller handles itself). Throws
 // FileError naming path (and line, column when line > 0) when two names map to the same
 // channel, and when no blend shape maps at all.
 BlendShapeColumns mapBlendShapeColumns(const QStringList &names, const QString &path, qint64 line = 0);
+
+// A projected read (ReadOptions::channels): only the channels in keep remain, in canonical order;
+// the other inputs map to -1. An empty keep keeps everything.
+BlendShapeColumns keepOnly(BlendShapeColumns columns, const QStringList &keep);
 
 // Notes for SourceInfo: how many mapped, which were unmapped, ignored or missing.
 QStringList mappingNotes(const BlendShapeColumns &columns);

@@ -39,7 +39,7 @@ Track parseTable(const QByteArray &bytes, const QString &path, const ReadOptions
     if (const auto [a, b] = firstDuplicate(channelNames); a >= 0)
         throw FileError(path, tr("column '%1' appears twice (columns %2 and %3)").arg(header[a]).arg(a + 1).arg(b + 1),
                         headerLine, b + 1);
-    const BlendShapeColumns columns = mapBlendShapeColumns(channelNames, path, headerLine);
+    const BlendShapeColumns columns = keepOnly(mapBlendShapeColumns(channelNames, path, headerLine), options.channels);
 
     RowPlan plan;
     plan.names = header;
@@ -50,6 +50,8 @@ Track parseTable(const QByteArray &bytes, const QString &path, const ReadOptions
             t = RowPlan::kSkipField;
     if (timeCol >= 0)
         plan.target[size_t(timeCol)] = RowPlan::kTextField;
+    if (columns.projected)
+        plan.stopAfterLastUsed();
 
     const qint64 rowsBound = csv.countLines();
     checkAllocationFits(path, rowsBound, plan.outputs);

@@ -8,10 +8,39 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace aubs {
 
 namespace {
+
+// The k-th (k >= 1) occurrence of d in [p, e), or e when there are fewer; found counts the
+// occurrences passed. Sixteen bytes per step with SSE2 (every x86-64 has it): skipping a run of
+// unused columns this way costs a few cycles per field instead of a loop or a memchr call each.
+const char *nthDelimiter(const char *p, const char *e, char d, size_t k, size_t &found)
+{
+    found = 0;
+#if defined(__SSE2__)
+    const __m128i wanted = _mm_set1_epi8(d);
+    for (; e - p >= 16; p += 16) {
+        unsigned mask = unsigned(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i *>(p)), wanted)));
+        const size_t here = size_t(__builtin_popcount(mask));
+        if (found + here >= k) {
+            for (size_t drop = k - found - 1; drop > 0; --drop)
+                mask &= mask - 1;  // clear the lowest set bit
+            found = k;
+            return p + __builtin_ctz(mask);
+        }
+        found += here;
+    }
+#endif
+    for (; p < e; ++p)
+        if (*p == d && ++found == k)
+            return p;
+    return e;
+}
 
 std::string_view trim(std::string_view s)
 {
@@ -164,7 +193,27 @@ QStringList CsvReader::readHeader()
 
 qint64 CsvReader::countLines() const
 {
-    return m_data.count('\n') + 1;
+    // memchr is vectorised in glibc; QByteArray::count(char) compares byte by byte and was a
+    // third of the lag table's time over 2.8 GB of captures.
+    qint64 lines = 1;
+    const char *p = m_data.constData(), *const e = p + m_data.size();
+    while ((p = static_cast<const char *>(std::memchr(p, '\n', size_t(e - p)))) != nullptr) {
+        ++lines;
+        ++p;
+    }
+    return lines;
+}
+
+void RowPlan::stopAfterLastUsed()
+{
+    fieldsUsed = 0;
+    for (size_t f = 0; f < target.size(); ++f)
+        if (target[f] != kSkipField)
+            fieldsUsed = f + 1;
+    skipRun.assign(target.size(), 0);
+    for (size_t f = target.size(); f-- > 0;)
+        if (target[f] == kSkipField)
+            skipRun[f] = f + 1 < target.size() ? skipRun[f + 1] + 1 : 1;
 }
 
 void CsvReader::parseRow(std::string_view line, const RowPlan &plan, float *out, ParsedRow &row) const
@@ -173,15 +222,23 @@ void CsvReader::parseRow(std::string_view line, const RowPlan &plan, float *out,
     const char *p = line.data();
     const char *const e = p + line.size();
     const size_t planned = plan.target.size();
+    const size_t limit = plan.fieldsUsed > 0 ? std::min(plan.fieldsUsed, planned) : planned;
     row.missing = 0;
     row.text.clear();
     size_t f = 0;
     bool reachedEnd = false;
-    for (; f < planned; ++f) {
+    for (; f < limit; ++f) {
         while (p < e && *p == ' ')
             ++p;
         const int target = plan.target[f];
-        if (target >= 0) {
+        if (target == RowPlan::kSkipField && !plan.skipRun.empty()) {
+            // The run of unused fields from f on, in one scan: p ends on the delimiter after
+            // the run's last field, or at the end of a row that ends inside the run.
+            const size_t run = plan.skipRun[f];
+            size_t found = 0;
+            p = nthDelimiter(p, e, d, run, found);
+            f += found < run ? found : run - 1;
+        } else if (target >= 0) {
             float v;
             const auto [q, ec] = std::from_chars(p, e, v);
             if (ec == std::errc() && (q == e || *q == d) && std::isfinite(v)) {
@@ -206,9 +263,11 @@ void CsvReader::parseRow(std::string_view line, const RowPlan &plan, float *out,
                 p = stop;
             }
         } else {
-            const char *stop = static_cast<const char *>(std::memchr(p, d, size_t(e - p)));
-            if (!stop)
-                stop = e;
+            // Skipped and text fields are short (a value, a timecode): a plain loop beats a
+            // memchr call per field, which was a tenth of a projected read's time.
+            const char *stop = p;
+            while (stop < e && *stop != d)
+                ++stop;
             if (target == RowPlan::kTextField)
                 row.text.push_back(trim(std::string_view(p, size_t(stop - p))));
             p = stop;
@@ -221,6 +280,10 @@ void CsvReader::parseRow(std::string_view line, const RowPlan &plan, float *out,
         ++p;  // the delimiter
     }
     row.fields = int(f);
+    if (f < planned && !reachedEnd) {
+        row.fields = int(planned);  // a projected read: the rest of the row is not looked at
+        return;
+    }
     if (f < planned) {
         // A short row: the absent value cells are missing, the absent text fields empty.
         for (size_t g = f; g < planned; ++g) {

@@ -28,6 +28,14 @@ struct RowPlan {
     std::vector<int> target;
     QStringList names;  // the header, for error messages
     int outputs = 0;    // number of value columns
+    // > 0: fields from this index on are neither parsed nor checked (a projected read, see
+    // ReadOptions::channels). Set by stopAfterLastUsed().
+    size_t fieldsUsed = 0;
+    // Set with fieldsUsed: per field, how many kSkipField fields start there (0 for used ones),
+    // so that a run of unused columns is skipped in one scan.
+    std::vector<size_t> skipRun;
+    // Rows are read up to the last field that is not kSkipField; what follows is not checked.
+    void stopAfterLastUsed();
 };
 
 struct ParsedRow {

@@ -91,7 +91,7 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
         channelNames[countCol].clear();
     if (indexColumn)
         channelNames[0].clear();
-    const BlendShapeColumns columns = mapBlendShapeColumns(channelNames, path, headerLine);
+    const BlendShapeColumns columns = keepOnly(mapBlendShapeColumns(channelNames, path, headerLine), options.channels);
 
     RowPlan plan;
     plan.names = header;
@@ -102,6 +102,8 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
     plan.target[size_t(tcCol)] = RowPlan::kTextField;
     if (countCol >= 0)
         plan.target[size_t(countCol)] = RowPlan::kTextField;
+    if (columns.projected)
+        plan.stopAfterLastUsed();
     const size_t tcText = countCol >= 0 && countCol < tcCol ? 1 : 0;
     const size_t countText = 1 - tcText;
 

@@ -6,6 +6,7 @@
 #include "core/model/name_normaliser.h"
 
 #include <QCoreApplication>
+#include <QHash>
 #include <cmath>
 
 namespace aubs {
@@ -56,7 +57,8 @@ Track parseOpenFace(const QByteArray &bytes, const QString &path, const ReadOpti
     plan.names = header;
     plan.target.assign(size_t(header.size()), RowPlan::kSkipField);
     QStringList channels;
-    int auColumns = 0;
+    QHash<QString, int> auColumnOf;  // canonical AU -> its header column, to name duplicates
+    int auColumns = 0, skippedChannels = 0;
     for (int i = 0; i < header.size(); ++i) {
         const QString &h = header[i];
         if (i == timestampCol || i == faceIdCol || i == faceCol) {
@@ -67,14 +69,23 @@ Track parseOpenFace(const QByteArray &bytes, const QString &path, const ReadOpti
             continue;
         const auto au = names::actionUnit(h);
         if (au) {
-            if (channels.contains(*au))
-                throw FileError(path, tr("columns '%1' and '%2' are the same action unit").arg(header[channels.indexOf(*au)], h),
+            if (const auto first = auColumnOf.constFind(*au); first != auColumnOf.constEnd())
+                throw FileError(path, tr("columns '%1' and '%2' are the same action unit").arg(header[*first], h),
                                 headerLine, i + 1);
+            auColumnOf.insert(*au, i);
             ++auColumns;
         }
+        const QString channel = au ? *au : h;
+        const bool decidesValidity = i == confidenceCol || i == successCol;
+        if (!options.channels.isEmpty() && !decidesValidity && !options.channels.contains(channel)) {
+            ++skippedChannels;
+            continue;
+        }
         plan.target[size_t(i)] = plan.outputs++;
-        channels << (au ? *au : h);
+        channels << channel;
     }
+    if (skippedChannels > 0)
+        plan.stopAfterLastUsed();
     const int confidenceOut = confidenceCol >= 0 ? plan.target[size_t(confidenceCol)] : -1;
     const int successOut = successCol >= 0 ? plan.target[size_t(successCol)] : -1;
 
@@ -140,6 +151,8 @@ Track parseOpenFace(const QByteArray &bytes, const QString &path, const ReadOpti
         variant << (faceIdCol < 0 && !hasGazeAngle ? tr("2018 header (no face_id, no gaze_angle)") : tr("current header"));
     }
     builder.notes << tr("OpenFace CSV, %1; %2 AU columns, %3 channels").arg(variant.join(QLatin1String(", "))).arg(auColumns).arg(plan.outputs);
+    if (skippedChannels)
+        builder.notes << tr("only the channels asked for were read: %1 columns skipped").arg(skippedChannels);
     if (failed)
         builder.notes << tr("%1 samples with success = 0 marked invalid (values kept)").arg(failed);
     if (lowConfidence)

@@ -1,6 +1,8 @@
 #pragma once
 // Options every reader accepts (see format.h for the entry points).
 
+#include <QStringList>
+
 namespace aubs {
 
 struct ReadOptions {
@@ -12,6 +14,13 @@ struct ReadOptions {
     // samples). OpenFace itself reports success = 0 below its own threshold; 0.5 additionally
     // catches the low-confidence frames it still calls successful.
     double minConfidence = 0.5;
+    // Non-empty: read only these channels (canonical names: "AU26_r", "jawOpen"); the other value
+    // columns are skipped unparsed and unchecked, and a row is not read past the last column
+    // still needed. A batch lag table needs 2 of a capture's 61 columns, so most of each file is
+    // never parsed. Listed channels the file lacks are absent from the track: the consumer
+    // reports what it looked for. The OpenFace reader also keeps confidence and success, which
+    // decide validity. Readers of formats without columns (.npy, JSON) read everything.
+    QStringList channels;
 };
 
 }  // namespace aubs

@@ -146,6 +146,35 @@ private slots:
         QVERIFY(t.source().notes.contains(QStringLiteral("index column")));
     }
 
+    // ReadOptions::channels: the rows are read only up to the last column asked for; values,
+    // timestamps and the validity of count-0 rows are those of a full read.
+    void readsOnlyTheChannelsAskedFor()
+    {
+        QTemporaryDir dir;
+        const QString path = writeFile(dir, QStringLiteral("take.csv"),
+                                       header() + row("10:00:00:00.000", 0.1f) + "10:00:00:01.000,0\n" +
+                                           row("10:00:00:02.000", 0.2f) + "10:00:00:03.000,61,0.5,0.5\n");
+        const Track full = readTrack(path);
+        ReadOptions only;
+        only.channels = {QStringLiteral("jawOpen"), QStringLiteral("eyeBlinkLeft")};
+        const Track t = readTrack(path, Format::Unknown, only);
+        QCOMPARE(t.channelNames(), QStringList({QStringLiteral("eyeBlinkLeft"), QStringLiteral("jawOpen")}));
+        QCOMPARE(t.timestamps(), full.timestamps());
+        QCOMPARE(t.invalidCount(), 2);  // the count-0 row, and the short row lacking jawOpen
+        QVERIFY(!t.isValid(1));
+        QVERIFY(!t.isValid(3));
+        for (int i : {0, 2})
+            for (const QString &c : t.channelNames())
+                QCOMPARE(t.value(i, t.channelIndex(c)), full.value(i, full.channelIndex(c)));
+        QCOMPARE(t.value(3, 0), 0.5f);
+        QVERIFY(std::isnan(t.value(3, 1)));
+        QVERIFY(t.source().notes.contains(QStringLiteral("only the channels asked for")));
+        // The columns that are not read are not checked either (what makes the read fast).
+        const QString rest = writeFile(dir, QStringLiteral("rest.csv"), header() + "10:00:00:00.000,61,0.1" + QByteArray(",x").repeated(60) + '\n');
+        QVERIFY(expectFileError([&] { readTrack(rest); }, rest, 2, 4, QStringLiteral("EyeLookDownLeft")));
+        QCOMPARE(readTrack(rest, Format::Unknown, ReadOptions{0.0, 0.5, {QStringLiteral("eyeBlinkLeft")}}).value(0, 0), 0.1f);
+    }
+
     void reportsBadCells()
     {
         QTemporaryDir dir;

@@ -90,6 +90,26 @@ private slots:
         QCOMPARE(readTrack(path, Format::OpenFace, strict).invalidCount(), 10);
     }
 
+    // ReadOptions::channels: only the channels asked for (plus confidence and success, which
+    // decide validity), with the same values and validity as a full read.
+    void readsOnlyTheChannelsAskedFor()
+    {
+        const QString path = aubs::test::dataPath(QStringLiteral("real/openface/OpenFace_Test.csv"));
+        const Track full = readTrack(path);
+        ReadOptions only;
+        only.channels = {QStringLiteral("AU26_r"), QStringLiteral("AU45_c"), QStringLiteral("noSuchChannel")};
+        const Track t = readTrack(path, Format::Unknown, only);
+        QCOMPARE(t.channelNames(), QStringList({QStringLiteral("confidence"), QStringLiteral("success"), QStringLiteral("AU26_r"),
+                                                QStringLiteral("AU45_c")}));
+        QCOMPARE(t.sampleCount(), full.sampleCount());
+        QCOMPARE(t.timestamps(), full.timestamps());
+        QCOMPARE(t.invalidCount(), full.invalidCount());
+        for (const QString &c : t.channelNames())
+            for (int i = 0; i < t.sampleCount(); ++i)
+                QCOMPARE(t.value(i, t.channelIndex(c)), full.value(i, full.channelIndex(c)));
+        QVERIFY(t.source().notes.contains(QStringLiteral("only the channels asked for")));
+    }
+
     void keepsTheFirstFaceOfMultiFaceOutput()
     {
         QTemporaryDir dir;
