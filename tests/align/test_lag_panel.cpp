@@ -9,6 +9,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QJsonObject>
 #include <QLineEdit>
 #include <QTest>
 #include <cmath>
@@ -88,6 +89,34 @@ private slots:
         for (const QCPGraphData &d : *au->data())
             peak = std::max(peak, d.value);
         QVERIFY(peak <= 1.0 + 1e-6 && peak > 0.5);
+    }
+
+    // The choices of tracks, pair and method live in the project's view settings ("lag"), by
+    // name, and come back when the project is opened again.
+    void choicesAreSavedWithTheProject()
+    {
+        Session session;
+        fill(session);
+        QVERIFY(session.addTrack(makeTrack("OpenFace 2", TrackRole::AuInput, "AU26_r", jawOpenings(), TrackKind::ActionUnits)) >= 0);
+        LagPanel panel(session);
+        const auto choose = [](QComboBox *box, int index) {
+            box->setCurrentIndex(index);
+            emit box->activated(index);  // as a user's choice does
+        };
+        choose(panel.auTrackBox(), panel.auTrackBox()->findText(QStringLiteral("OpenFace 2")));
+        choose(panel.methodBox(), panel.methodBox()->findData(QStringLiteral("paper")));
+        const QJsonObject saved = session.viewSettings(QStringLiteral("lag"));
+        QCOMPARE(saved.value("au_track").toString(), QStringLiteral("OpenFace 2"));
+        QCOMPARE(saved.value("blendshape_track").toString(), QStringLiteral("ground truth"));
+        QCOMPARE(saved.value("method").toString(), QStringLiteral("paper"));
+
+        Session reopened;
+        LagPanel other(reopened);
+        reopened.replaceProject(session.project(), QString());
+        QCOMPARE(other.auTrackBox()->currentText(), QStringLiteral("OpenFace 2"));
+        QCOMPARE(other.auTrackIndex(), 2);
+        QCOMPARE(other.methodBox()->currentData().toString(), QStringLiteral("paper"));
+        QCOMPARE(other.channelPairBox()->currentData().toStringList(), (QStringList{"AU26_r", "jawOpen"}));
     }
 
     void estimateApplyUndo_data()

@@ -8,6 +8,8 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QJsonArray>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QPushButton>
@@ -19,6 +21,8 @@
 namespace aubs {
 
 namespace {
+
+constexpr const char *kSettingsKey = "lag";  // this panel's entry in the project's view settings
 
 // The pairs offered, the first: one AU and the blend shape that mostly shows it.
 const std::vector<align::ChannelPair> &knownPairs()
@@ -186,15 +190,25 @@ LagPanel::LagPanel(Session &session, QWidget *parent)
         if (bs >= 0 && std::abs(m_offset->value() - m_session.track(bs).offsetSeconds) > 0.5e-4)
             setBlendShapeOffset(m_offset->value(), false);
     });
-    connect(m_auTrack, &QComboBox::activated, this, [this] { rebuildPairChoices(); });
-    connect(m_bsTrack, &QComboBox::activated, this, [this] { rebuildPairChoices(); });
+    connect(m_auTrack, &QComboBox::activated, this, [this] {
+        rebuildPairChoices();
+        saveViewSettings();
+    });
+    connect(m_bsTrack, &QComboBox::activated, this, [this] {
+        rebuildPairChoices();
+        saveViewSettings();
+    });
     connect(m_pair, &QComboBox::activated, this, [this] {
         clearEstimate();
         m_auGraph->data()->clear();  // other channels: fit the axes again
         m_bsGraph->data()->clear();
         refreshOverlay();
+        saveViewSettings();
     });
-    connect(m_method, &QComboBox::activated, this, &LagPanel::clearEstimate);
+    connect(m_method, &QComboBox::activated, this, [this] {
+        clearEstimate();
+        saveViewSettings();
+    });
 
     connect(m_overlay, &QCustomPlot::mousePress, this, &LagPanel::onOverlayPress);
     connect(m_overlay, &QCustomPlot::mouseMove, this, &LagPanel::onOverlayMove);
@@ -202,7 +216,7 @@ LagPanel::LagPanel(Session &session, QWidget *parent)
 
     connect(&session, &Session::tracksChanged, this, &LagPanel::rebuildTrackChoices);
     connect(&session, &Session::trackChanged, this, &LagPanel::rebuildTrackChoices);
-    connect(&session, &Session::recordingReplaced, this, &LagPanel::rebuildTrackChoices);
+    connect(&session, &Session::recordingReplaced, this, &LagPanel::restoreViewSettings);
     connect(&session, &Session::trackOffsetChanged, this, [this](int index) {
         if (index == auTrackIndex() || index == blendShapeTrackIndex()) {
             refreshOverlay();
@@ -214,7 +228,38 @@ LagPanel::LagPanel(Session &session, QWidget *parent)
         m_cursor->point2->setCoords(t, 1);
         m_overlay->replot(QCustomPlot::rpQueuedReplot);
     });
+    restoreViewSettings();
+}
+
+void LagPanel::restoreViewSettings()
+{
+    // The choices are kept by name (track names and channel pairs survive reordering); a name
+    // the recording no longer has falls back to the defaults.
+    const QJsonObject s = m_session.viewSettings(QLatin1String(kSettingsKey));
+    const auto select = [](QComboBox *box, const QString &text) {
+        if (const int i = box->findText(text); i >= 0)
+            box->setCurrentIndex(i);
+    };
     rebuildTrackChoices();
+    select(m_auTrack, s.value("au_track").toString());
+    select(m_bsTrack, s.value("blendshape_track").toString());
+    rebuildPairChoices();
+    if (const int i = m_pair->findData(s.value("pair").toVariant().toStringList()); i >= 0) {
+        m_pair->setCurrentIndex(i);
+        refreshOverlay();
+    }
+    if (const int i = m_method->findData(s.value("method").toString()); i >= 0)
+        m_method->setCurrentIndex(i);
+}
+
+void LagPanel::saveViewSettings()
+{
+    QJsonObject s;
+    s.insert("au_track", m_auTrack->currentText());
+    s.insert("blendshape_track", m_bsTrack->currentText());
+    s.insert("pair", QJsonArray::fromStringList(m_pair->currentData().toStringList()));
+    s.insert("method", m_method->currentData().toString());
+    m_session.setViewSettings(QLatin1String(kSettingsKey), s);
 }
 
 QString LagPanel::message() const { return m_message->isHidden() ? QString() : m_message->text(); }

@@ -52,6 +52,9 @@ public:
     int blendShapeTrackIndex() const;
 
 private:
+    // The choices of tracks, channel pair and method, in the project's view settings ("lag").
+    void restoreViewSettings();
+    void saveViewSettings();
     void rebuildTrackChoices();
     void rebuildPairChoices();
     void refreshOverlay();
