@@ -2,6 +2,7 @@ target_sources(aubs_core PRIVATE
   file_error.cpp
   file_bytes.cpp
   csv_reader.cpp
+  decimal.cpp
   track_builder.cpp
   timecode.cpp
   blendshape_columns.cpp

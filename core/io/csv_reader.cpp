@@ -1,5 +1,6 @@
 #include "core/io/csv_reader.h"
 
+#include "core/io/decimal.h"
 #include "core/io/file_bytes.h"
 
 #include <QCoreApplication>
@@ -240,7 +241,13 @@ void CsvReader::parseRow(std::string_view line, const RowPlan &plan, float *out,
             f += found < run ? found : run - 1;
         } else if (target >= 0) {
             float v;
-            const auto [q, ec] = std::from_chars(p, e, v);
+            const char *q = parseDecimalFast(p, e, v);
+            std::errc ec{};
+            if (!q) {
+                const auto r = std::from_chars(p, e, v);
+                q = r.ptr;
+                ec = r.ec;
+            }
             if (ec == std::errc() && (q == e || *q == d) && std::isfinite(v)) {
                 out[target] = v;
                 p = q;
