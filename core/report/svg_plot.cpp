@@ -235,13 +235,18 @@ QString heatmapSvg(const Heatmap &m)
         maxV = rows && cols ? m.values.maxCoeff() : 1.0;
     if (!(maxV > 0))
         maxV = 1;
-    // One pixel per cell; the browser and Qt Svg scale it without smoothing (image-rendering).
+    // One pixel per cell, in viridis.
     cv::Mat gray(std::max(1, rows), std::max(1, cols), CV_8UC1, cv::Scalar(0));
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c)
             gray.at<uchar>(r, c) = uchar(std::clamp(m.values(r, c) / maxV, 0.0, 1.0) * 255.0 + 0.5);
     cv::Mat colour, bar(256, 1, CV_8UC1), barColour;
     cv::applyColorMap(gray, colour, cv::COLORMAP_VIRIDIS);
+    // Qt Svg (the PDF) ignores image-rendering and smooths an upscaled image, blurring cells
+    // into their neighbours: the cells are enlarged here by whole pixels to about twice the
+    // plot's size, so any renderer shows them sharp.
+    const int rowScale = int(std::ceil(2 * rowH)), colScale = std::max(1, int(std::ceil(2 * pw / std::max(1, cols))));
+    cv::resize(colour, colour, cv::Size(), colScale, rowScale, cv::INTER_NEAREST);
     for (int i = 0; i < 256; ++i)
         bar.at<uchar>(i, 0) = uchar(255 - i);
     cv::applyColorMap(bar, barColour, cv::COLORMAP_VIRIDIS);
@@ -273,9 +278,11 @@ QString heatmapSvg(const Heatmap &m)
     const double bx = left + pw + 14;
     svg += QStringLiteral("<image x=\"%1\" y=\"%2\" width=\"12\" height=\"%3\" preserveAspectRatio=\"none\" xlink:href=\"%4\" href=\"%4\"/>\n")
                .arg(num(bx), num(top), num(ph), png(barColour));
-    for (double t : niceTicks(0, maxV, 4))
+    const std::vector<double> vt = niceTicks(0, maxV, 4);
+    const double vstep = vt.size() > 1 ? vt[1] - vt[0] : maxV;
+    for (double t : vt)
         if (t <= maxV + 1e-12)
-            svg += text(bx + 16, top + (1 - t / maxV) * ph + 4, tickLabel(t, maxV / 4), QStringLiteral("start"),
+            svg += text(bx + 16, top + (1 - t / maxV) * ph + 4, tickLabel(t, vstep), QStringLiteral("start"),
                         QStringLiteral(" font-size=\"10\""));
     svg += text(bx + 6, top - 8, m.valueLabel, QStringLiteral("middle"), QStringLiteral(" font-size=\"10\""));
     return svg + QStringLiteral("</svg>\n");

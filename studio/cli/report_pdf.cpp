@@ -59,7 +59,11 @@ void writeReportPdf(const report::ReportDocument &doc, const QString &path)
 
     QPdfWriter writer(path);
     writer.setPageSize(QPageSize(QPageSize::A4));
-    writer.setPageMargins(QMarginsF(14, 14, 14, 14), QPageLayout::Millimeter);
+    // QTextDocument::print() lays an unpaginated document out inside a 2 cm margin of its own,
+    // on top of the writer's: the writer gets none, and the figures are sized for the width
+    // left inside those 2 cm (sized for more, they were cut at the right edge).
+    writer.setPageMargins(QMarginsF(0, 0, 0, 0));
+    constexpr double kPrintMarginPoints = 72.0 * 2.0 / 2.54;
     writer.setResolution(300);
     writer.setTitle(doc.title);
     writer.setCreator(QStringLiteral("aubs " AUBS_VERSION));
@@ -68,9 +72,9 @@ void writeReportPdf(const report::ReportDocument &doc, const QString &path)
     QFont font(QStringLiteral("Helvetica"));
     font.setPointSizeF(8);
     text.setDefaultFont(font);
-    // print() lays the document out on the writer itself; image sizes there are CSS pixels
-    // (1/96 inch), so the text width is the page's paint width in points times 96/72.
-    const double textWidthPx = writer.pageLayout().paintRect(QPageLayout::Point).width() * 96.0 / 72.0;
+    // Image sizes in the document are CSS pixels (1/96 inch).
+    const double textWidthPx =
+        (writer.pageLayout().paintRect(QPageLayout::Point).width() - 2 * kPrintMarginPoints) * 96.0 / 72.0;
     QString html = QStringLiteral("<h1 style=\"font-size:16pt\">%1</h1><p style=\"color:#666\">%2</p>")
                        .arg(doc.title.toHtmlEscaped(), doc.subtitle.toHtmlEscaped());
     int figure = 0;
