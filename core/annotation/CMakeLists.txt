@@ -9,5 +9,6 @@ target_sources(aubs_core PRIVATE
   tab_export.cpp
   intervals.cpp
   metrics_windows.cpp
+  recording_windows.cpp
   agreement.cpp
   auto_annotate.cpp)

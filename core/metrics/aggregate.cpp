@@ -224,4 +224,39 @@ std::vector<SetSummary> summariseBySet(const std::vector<RecordingMetrics> &rows
     return out;
 }
 
+std::vector<LabelSummary> summariseByLabel(const std::vector<RecordingMetrics> &rows)
+{
+    std::vector<LabelSummary> out;
+    QStringList sets;
+    for (const RecordingMetrics &r : rows)
+        if (!r.labels.empty() && !sets.contains(r.predictionSet))
+            sets << r.predictionSet;
+    for (const QString &set : sets) {
+        std::map<QString, std::vector<const LabelScores *>> byLabel;
+        for (const RecordingMetrics &r : rows)
+            if (r.predictionSet == set)
+                for (const LabelScores &l : r.labels)
+                    byLabel[l.label].push_back(&l);
+        for (const auto &[label, members] : byLabel) {
+            LabelSummary s{set, label, int(members.size()), 0, allNaN()};
+            for (const LabelScores *l : members)
+                s.frames += l->frames;
+            for (Metric m : kRecordingMetrics) {
+                double sum = 0;
+                int count = 0;
+                for (const LabelScores *l : members)
+                    if (const double v = metricValue(l->scores, m); !std::isnan(v)) {
+                        sum += v;
+                        ++count;
+                    }
+                if (count > 0)
+                    setMetricValue(s.mean, m, sum / count);
+            }
+            s.mean.values = s.frames;
+            out.push_back(std::move(s));
+        }
+    }
+    return out;
+}
+
 }  // namespace aubs::metrics

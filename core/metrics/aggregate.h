@@ -53,6 +53,17 @@ struct SetSummary {
     std::vector<GroupSummary> groups;
 };
 
+// Per prediction set and label (RecordingMetrics::labels): the paper's mean over the recordings
+// that have frames of that label, and their frames. Sets in order of appearance, labels sorted.
+struct LabelSummary {
+    QString predictionSet;
+    QString label;
+    int recordings = 0;
+    qint64 frames = 0;
+    Scores mean;
+};
+std::vector<LabelSummary> summariseByLabel(const std::vector<RecordingMetrics> &rows);
+
 Summary summarise(const std::vector<const RecordingMetrics *> &rows, const BootstrapOptions &bootstrap);
 // Per blend shape, the mean over rows (the paper's way: each recording once, NaN left out) of the
 // per-shape scores; shapes in the order of the first row that has them.

@@ -31,6 +31,16 @@ Outcome evaluateOne(const PairedRecording &r, const QStringList &sets, const Met
             out.failures.push_back({r.groundTruth, gt.error->toString()});
         return out;
     }
+    // Annotation windows replace the options' intervals (the command line refuses both at once).
+    MetricOptions windowed = options;
+    if (r.restrictToWindows) {
+        if (r.windows.empty()) {
+            out.failures.push_back({r.groundTruth, QStringLiteral("%1: no frames inside the selected annotation windows")
+                                                       .arg(r.key.text)});
+            return out;
+        }
+        windowed.align.intervals = r.windows;
+    }
     for (int s = 0; s < sets.size(); ++s) {
         const QString &path = r.predictions.value(s);
         if (path.isEmpty())
@@ -42,7 +52,16 @@ Outcome evaluateOne(const PairedRecording &r, const QStringList &sets, const Met
             continue;
         }
         try {
-            RecordingMetrics m = evaluate(*gt.track, *pred.track, options);
+            RecordingMetrics m = evaluate(*gt.track, *pred.track, windowed);
+            for (const auto &[label, windows] : r.labelWindows) {
+                if (windows.empty())
+                    continue;
+                MetricOptions byLabel = options;
+                byLabel.align.intervals = windows;
+                const AlignedPair a = align(*gt.track, *pred.track, byLabel.align);
+                if (a.frames() > 0)
+                    m.labels.push_back({label, a.frames(), pooledScores(a.groundTruth, a.prediction, options.activation)});
+            }
             m.key = r.key;
             m.predictionSet = sets[s];
             m.groundTruthPath = r.groundTruth;

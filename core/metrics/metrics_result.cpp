@@ -204,6 +204,16 @@ QJsonObject toJson(const MetricsResult &r, const std::vector<SetSummary> &summar
             }
             o.insert(QStringLiteral("shapes"), shapes);
         }
+        if (!m.labels.empty()) {
+            QJsonArray labels;
+            for (const LabelScores &l : m.labels) {
+                QJsonObject lo = scoresJson(l.scores, false);
+                lo.insert(QStringLiteral("label"), l.label);
+                lo.insert(QStringLiteral("frames"), l.frames);
+                labels.append(lo);
+            }
+            o.insert(QStringLiteral("labels"), labels);
+        }
         recs.append(o);
     }
     root.insert(QStringLiteral("recordings"), recs);
@@ -228,6 +238,19 @@ QJsonObject toJson(const MetricsResult &r, const std::vector<SetSummary> &summar
     }
     root.insert(QStringLiteral("mean"), summaries.size() == 1 ? scoresJson(summaries.front().all.mean, false) : means);
     root.insert(QStringLiteral("summary"), summary);
+    // Per annotation label (when windows were attached): derived from the recordings, so a
+    // merge of shards gets the same table.
+    QJsonArray labels;
+    for (const LabelSummary &l : summariseByLabel(r.recordings)) {
+        QJsonObject o = scoresJson(l.mean, false);
+        o.insert(QStringLiteral("prediction"), l.predictionSet);
+        o.insert(QStringLiteral("label"), l.label);
+        o.insert(QStringLiteral("recordings"), l.recordings);
+        o.insert(QStringLiteral("frames"), double(l.frames));
+        labels.append(o);
+    }
+    if (!labels.isEmpty())
+        root.insert(QStringLiteral("labels"), labels);
 
     QJsonObject unpaired;
     unpaired.insert(QStringLiteral("ground_truth"), strings(r.unpairedGroundTruth));
@@ -276,6 +299,10 @@ MetricsResult fromJson(const QJsonObject &root, const QString &path)
         for (const QJsonValue &sv : o.value(QStringLiteral("shapes")).toArray()) {
             const QJsonObject so = sv.toObject();
             m.channels.push_back({so.value(QStringLiteral("name")).toString(), scoresFrom(so)});
+        }
+        for (const QJsonValue &lv : o.value(QStringLiteral("labels")).toArray()) {
+            const QJsonObject lo = lv.toObject();
+            m.labels.push_back({lo.value(QStringLiteral("label")).toString(), lo.value(QStringLiteral("frames")).toInt(), scoresFrom(lo)});
         }
         r.recordings.push_back(std::move(m));
     }
@@ -419,6 +446,19 @@ QString formatTable(const MetricsResult &result, const std::vector<SetSummary> &
         for (Metric k : kRecordingMetrics)
             line += QStringLiteral(" %1").arg(cell(metricValue(s.all.mean, k)), 9);
         out += line + QLatin1Char('\n');
+    }
+    const std::vector<LabelSummary> labels = summariseByLabel(result.recordings);
+    if (!labels.empty()) {
+        out += QLatin1Char('\n') + header(tr("label (recordings)"));
+        for (const LabelSummary &l : labels) {
+            QString line = QStringLiteral("%1 ").arg(QStringLiteral("%1 (%2)").arg(l.label).arg(l.recordings), -keyWidth);
+            if (several)
+                line += QStringLiteral("%1 ").arg(l.predictionSet.left(16), -16);
+            line += QStringLiteral("%1").arg(l.frames, 7);
+            for (Metric k : kRecordingMetrics)
+                line += QStringLiteral(" %1").arg(cell(metricValue(l.mean, k)), 9);
+            out += line + QLatin1Char('\n');
+        }
     }
     return out;
 }

@@ -5,17 +5,24 @@
 
 #include "core/metrics/metrics_result.h"
 
+#include <functional>
+
 namespace aubs::metrics {
 
 struct MetricsRequest {
     PairingInput pairing;
     MetricOptions options;
     BootstrapOptions bootstrap;
+    // Optional: sets a recording's windows (PairedRecording::restrictToWindows, labelWindows)
+    // before it is scored, e.g. annotationWindows() of core/annotation/recording_windows.h. A
+    // FileError it throws becomes that recording's failure.
+    std::function<void(PairedRecording &)> attachWindows;
 };
 
 struct MetricsRun {
     MetricsResult result;
     std::vector<SetSummary> summaries;
+    std::vector<LabelSummary> labels;  // when labelWindows were attached
 };
 
 // Shard K of N (1-based) takes the recordings i with i % N == K - 1 of the sorted pairing; the

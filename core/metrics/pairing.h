@@ -5,11 +5,13 @@
 // `_pred_<key>.csv`). Files whose name does not match, keys without a partner and keys found
 // twice are reported, never silently dropped.
 
+#include "core/metrics/alignment.h"
 #include "core/model/recording.h"
 
 #include <QString>
 #include <QStringList>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace aubs::metrics {
@@ -30,6 +32,13 @@ struct PairedRecording {
     RecordingKey key;
     QString groundTruth;
     QStringList predictions;  // one per prediction set, in set order; empty when that set lacks it
+    // Windows on the ground-truth clock that a caller attaches (from annotations: see
+    // core/annotation/recording_windows.h). restrictToWindows: only frames inside `windows`
+    // count, and none inside means nothing to score. labelWindows: one extra pooled score per
+    // named set of windows (per label of a tier), within the restriction when there is one.
+    bool restrictToWindows = false;
+    std::vector<Interval> windows;
+    std::vector<std::pair<QString, std::vector<Interval>>> labelWindows;
 };
 
 struct Pairing {

@@ -15,6 +15,13 @@ struct MetricOptions {
     ActivationRule activation;
 };
 
+// Pooled scores over the frames of one label's windows (PairedRecording::labelWindows).
+struct LabelScores {
+    QString label;
+    int frames = 0;
+    Scores scores;
+};
+
 struct RecordingMetrics {
     RecordingKey key;
     QString predictionSet;   // name of the prediction set ("GRUNetPack", "EmoTalk")
@@ -27,6 +34,7 @@ struct RecordingMetrics {
     Scores overall;
     std::vector<ChannelScores> channels;  // empty for rows read back from a CSV or JSON summary
     QStringList missingChannels;          // shapes absent from either file
+    std::vector<LabelScores> labels;      // labels with at least one frame, in the windows' order
 };
 
 RecordingMetrics evaluate(const Track &groundTruth, const Track &prediction, const MetricOptions &options);

@@ -279,6 +279,45 @@ void recordingsTable(ReportDocument &doc, const MetricsRun &run)
     }
 }
 
+// Per annotation label (`--by-label TIER`): each label's frames scored on their own.
+void labelSection(ReportDocument &doc, const MetricsRun &run)
+{
+    if (run.labels.empty())
+        return;
+    doc.heading(tr("Per annotation label"));
+    QStringList labels;
+    for (const LabelSummary &l : run.labels)
+        if (!labels.contains(l.label))
+            labels << l.label;
+    BarChart c;
+    c.title = tr("RMSE per label");
+    c.valueLabel = tr("RMSE (lower is better)");
+    c.categories = labels;
+    c.width = 560;
+    for (size_t s = 0; s < run.summaries.size(); ++s) {
+        std::vector<double> v(size_t(labels.size()), std::nan(""));
+        for (const LabelSummary &l : run.labels)
+            if (l.predictionSet == run.summaries[s].predictionSet)
+                v[size_t(labels.indexOf(l.label))] = l.mean.rmse;
+        c.series.push_back({run.summaries[s].predictionSet, seriesColour(int(s)), v});
+    }
+    doc.figure(barChartSvg(c), tr("Mean over the recordings that have the label of the RMSE over that label's frames."));
+    ReportTable t;
+    t.header = {tr("Label"), tr("Prediction set"), tr("Recordings"), tr("Frames")};
+    for (Metric m : kRecordingMetrics)
+        t.header << metricLabel(m);
+    t.numeric = {false, false, true, true, true, true, true, true, true, true};
+    for (const LabelSummary &l : run.labels) {
+        QStringList row = {l.label, l.predictionSet, QString::number(l.recordings), QString::number(l.frames)};
+        for (Metric m : kRecordingMetrics)
+            row << fmt(metricValue(l.mean, m), m == Metric::Rmse || m == Metric::Mae ? 4 : 3);
+        t.rows.push_back(row);
+    }
+    t.caption = tr("Each label's frames scored on their own (pooled over its intervals within a recording), then "
+                   "averaged over recordings as the paper does.");
+    doc.table(t);
+}
+
 void lagSection(ReportDocument &doc, const ReportOptions &o)
 {
     if (o.lag.empty())
@@ -460,6 +499,7 @@ ReportContent buildMetricsReport(const MetricsRequest &request, const MetricsRun
         summarySection(doc, run, request);
         recordingSection(doc, request, run, o, out.shownRecording);
         shapeSection(doc, run);
+        labelSection(doc, run);
         recordingsTable(doc, run);
     }
     lagSection(doc, o);
@@ -505,6 +545,17 @@ void writeReportData(const QString &folder, const MetricsRun &run, const ReportO
         }
     }
     writeFile(dir.filePath(QStringLiteral("summary.csv")), summary.toUtf8());
+
+    if (!run.labels.empty()) {
+        QString labels = QStringLiteral("prediction,label,recordings,frames,rmse,mae,r2,cosine,precision,recall\n");
+        for (const LabelSummary &l : run.labels) {
+            QStringList f = {l.predictionSet, l.label, QString::number(l.recordings), QString::number(l.frames)};
+            for (Metric m : kRecordingMetrics)
+                f << csvNumber(metricValue(l.mean, m));
+            labels += f.join(QLatin1Char(',')) + QLatin1Char('\n');
+        }
+        writeFile(dir.filePath(QStringLiteral("labels.csv")), labels.toUtf8());
+    }
 
     if (!o.lag.empty()) {
         QString lag = QStringLiteral("participant_id,blendshape_scriptID,average_frame_rate_OF,average_frame_rate_ARKIT,n_frames_OF,"

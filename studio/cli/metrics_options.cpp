@@ -1,6 +1,7 @@
 #include "metrics_options.h"
 
 #include "cli_support.h"
+#include "core/annotation/recording_windows.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -71,6 +72,15 @@ void addMetricsOptions(QCommandLineParser &parser)
     parser.addOption({QStringLiteral("bootstrap"), QStringLiteral("Bootstrap resamples for confidence intervals (0: none)."),
                       QStringLiteral("N"), QStringLiteral("2000")});
     parser.addOption({QStringLiteral("seed"), QStringLiteral("Bootstrap seed."), QStringLiteral("S"), QStringLiteral("42")});
+    parser.addOption({QStringLiteral("annotations"),
+                      QStringLiteral("ELAN .eaf file, or a folder of <key>.eaf files, giving windows on the ground-truth clock."),
+                      QStringLiteral("PATH")});
+    parser.addOption({QStringLiteral("include"),
+                      QStringLiteral("Only frames inside this tier's annotations, or some labels of it: TIER or TIER:LABEL1,LABEL2 (repeatable)."),
+                      QStringLiteral("SELECTION")});
+    parser.addOption({QStringLiteral("exclude"), QStringLiteral("Leave out frames inside these annotations, e.g. \"tracking lost\" (repeatable)."),
+                      QStringLiteral("SELECTION")});
+    parser.addOption({QStringLiteral("by-label"), QStringLiteral("Also score each label of this tier on its own."), QStringLiteral("TIER")});
 }
 
 MetricsRequest metricsRequest(const QCommandLineParser &parser)
@@ -115,6 +125,22 @@ MetricsRequest metricsRequest(const QCommandLineParser &parser)
     r.bootstrap.seed = parser.value(QStringLiteral("seed")).toULongLong(&ok);
     if (!ok)
         throw UsageError(QStringLiteral("--seed expects a whole number, got '%1'").arg(parser.value(QStringLiteral("seed"))));
+
+    annotation::WindowRequest windows;
+    windows.pattern = r.pairing.groundTruthPattern;
+    for (const QString &v : parser.values(QStringLiteral("include")))
+        windows.include.push_back(annotation::parseSelection(v));
+    for (const QString &v : parser.values(QStringLiteral("exclude")))
+        windows.exclude.push_back(annotation::parseSelection(v));
+    windows.byLabelTier = parser.value(QStringLiteral("by-label"));
+    if (parser.isSet(QStringLiteral("annotations"))) {
+        if (windows.restricts() && parser.isSet(QStringLiteral("interval")))
+            throw UsageError(QStringLiteral("--include/--exclude cannot be combined with --interval (use one kind of window)"));
+        windows.annotationsPath = parser.value(QStringLiteral("annotations"));
+        r.attachWindows = annotation::annotationWindows(windows);
+    } else if (windows.restricts() || !windows.byLabelTier.isEmpty()) {
+        throw UsageError(QStringLiteral("--include, --exclude and --by-label need --annotations PATH"));
+    }
     return r;
 }
 
