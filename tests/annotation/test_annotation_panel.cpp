@@ -3,8 +3,13 @@
 // kept in step, the list's search, and drawing only what is visible with thousands.
 
 #include "core/annotation/annotation_json.h"
+#include "core/annotation/agreement.h"
+#include "core/annotation/auto_annotate.h"
 #include "core/annotation/eaf.h"
+#include "core/annotation/facs.h"
+#include "core/io/format.h"
 #include "test_support.h"
+#include "widgets/annotation/agreement_view.h"
 #include "widgets/annotation/annotation_list.h"
 #include "widgets/annotation/annotation_panel.h"
 #include "widgets/annotation/annotation_tracks_view.h"
@@ -13,6 +18,9 @@
 #include "widgets/widget_fixtures.h"
 
 #include <QElapsedTimer>
+#include <QComboBox>
+#include <QSignalSpy>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
@@ -32,6 +40,56 @@ const Tier &tierNamed(AnnotationPanel &panel, const QString &name)
 class TestAnnotationPanel : public QObject {
     Q_OBJECT
 private slots:
+    // The agreement tab on the real OpenFace file: a FACS tier made from OpenFace's own AU
+    // presence (imported from ELAN) agrees with it, the numbers are core's, and the table
+    // follows an edit of the coding.
+    void agreementTabComparesWithOpenFace()
+    {
+        Session session;
+        RecordingTrack of;
+        of.name = QStringLiteral("OpenFace");
+        of.role = TrackRole::AuInput;
+        of.track = std::make_shared<const Track>(readTrack(aubs::test::dataPath(QStringLiteral("real/openface/OpenFace_Test.csv"))));
+        QVERIFY(session.addTrack(of) >= 0);
+        AnnotationPanel panel(session);
+        AgreementView *view = panel.agreement();
+        view->computeNow();
+        QCOMPARE(view->table()->rowCount(), 0);
+        QVERIFY(view->summary().contains(QStringLiteral("coding tier")));
+
+        AnnotationSet set;
+        set.vocabularies.append(facs::vocabulary());  // as `aubs annotate auto` writes it
+        set.addTier(openFacePresenceTier(*of.track));
+        QTemporaryDir dir;
+        const QString eaf = dir.filePath(QStringLiteral("auto.eaf"));
+        writeEaf(set, eaf);
+        QVERIFY(panel.importEaf(eaf));
+        view->otherBox()->setCurrentIndex(0);  // OpenFace presence
+        view->computeNow();
+        // The imported tier (ELAN keeps milliseconds; this file's samples are 1 ms apart, so an
+        // event edge may move by a sample) against OpenFace, as core computes it.
+        const AgreementReport expected = agreeWithOpenFace(tierNamed(panel, QStringLiteral("OpenFace AUs")), *of.track);
+        QCOMPARE(view->table()->rowCount(), int(expected.labels.size()));
+        QVERIFY(view->summary().contains(QStringLiteral("%1 frames").arg(expected.frames)));
+        int matched = 0;
+        for (int row = 0; row < view->table()->rowCount(); ++row) {
+            const QString f1 = view->table()->item(row, 4)->text();
+            const auto &l = *std::find_if(expected.labels.begin(), expected.labels.end(),
+                                          [&](const LabelAgreement &x) { return x.label == view->table()->item(row, 0)->text(); });
+            QCOMPARE(f1, std::isfinite(l.frames.f1()) ? QString::number(l.frames.f1(), 'f', 3) : QStringLiteral("–"));
+            matched += view->table()->item(row, 7)->text().toInt();
+            if (l.events.matched > 0)
+                QVERIFY(l.frames.f1() > 0.9);  // OpenFace's own events, coded back
+        }
+        QVERIFY(matched >= 2);  // AU5 and AU23 have events in this file
+
+        // The background computation follows an edit: drop the coding, the table empties.
+        QSignalSpy computed(view, &AgreementView::computed);
+        QVERIFY(panel.annotations().apply(panel.annotations().document().removeTier(QStringLiteral("OpenFace AUs"))));
+        QVERIFY(computed.wait(3000));
+        QCOMPARE(view->table()->rowCount(), 0);
+    }
+
     void dragCreatesAndEdgeDragSnapsToFrames()
     {
         Session session;

@@ -4,6 +4,7 @@
 #include "core/annotation/facs.h"
 #include "core/annotation/tab_export.h"
 #include "core/io/file_error.h"
+#include "widgets/annotation/agreement_view.h"
 #include "widgets/annotation/annotation_list.h"
 #include "widgets/annotation/annotation_tracks_view.h"
 #include "widgets/annotation/session_annotations.h"
@@ -17,6 +18,7 @@
 #include <QScrollArea>
 #include <QSplitter>
 #include <QToolBar>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 namespace aubs {
@@ -29,6 +31,7 @@ AnnotationPanel::AnnotationPanel(Session &session, QWidget *parent)
       m_annotations(new SessionAnnotations(session, this)),
       m_tracks(new AnnotationTracksView(*m_annotations, this)),
       m_list(new AnnotationList(*m_annotations, this)),
+      m_agreement(new AgreementView(*m_annotations, this)),
       m_label(new QComboBox(this)),
       m_message(new QLabel(this))
 {
@@ -81,9 +84,12 @@ AnnotationPanel::AnnotationPanel(Session &session, QWidget *parent)
     scroll->setWidgetResizable(true);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     scroll->setFrameShape(QFrame::NoFrame);
+    auto *below = new QTabWidget(this);
+    below->addTab(m_list, tr("List"));
+    below->addTab(m_agreement, tr("Agreement"));
     auto *split = new QSplitter(Qt::Vertical, this);
     split->addWidget(scroll);
-    split->addWidget(m_list);
+    split->addWidget(below);
     split->setStretchFactor(0, 1);
     split->setStretchFactor(1, 2);
     auto *layout = new QVBoxLayout(this);

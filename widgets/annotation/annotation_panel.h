@@ -1,7 +1,7 @@
 #pragma once
 // The annotation panel: a toolbar (new tier, new FACS tier, the label new annotations get,
 // ELAN import/export, tab-delimited export), the annotation tracks and the list of all
-// annotations with search. Everything it changes goes through SessionAnnotations, so it is
+// annotations with search beside the agreement of a coding with OpenFace or a second coder. Everything it changes goes through SessionAnnotations, so it is
 // undoable and saved with the project.
 
 #include <QWidget>
@@ -11,6 +11,7 @@ class QLabel;
 
 namespace aubs {
 
+class AgreementView;
 class AnnotationList;
 class AnnotationTracksView;
 class Session;
@@ -24,6 +25,7 @@ public:
 
     AnnotationTracksView *tracks() const { return m_tracks; }
     AnnotationList *list() const { return m_list; }
+    AgreementView *agreement() const { return m_agreement; }
     SessionAnnotations &annotations() const { return *m_annotations; }
     // Lines the tracks up with the timeline panel's view.
     void setTimeline(TimelineView *timeline);
@@ -45,6 +47,7 @@ private:
     SessionAnnotations *m_annotations;
     AnnotationTracksView *m_tracks;
     AnnotationList *m_list;
+    AgreementView *m_agreement;
     QComboBox *m_label;
     QLabel *m_message;
 };
