@@ -116,12 +116,20 @@ private:
     // fits the tier's vocabulary, otherwise one made for it.
     QString typeFor(const Tier &t)
     {
+        // A reference to a vocabulary the set does not hold would make a file ELAN (and our
+        // reader) refuses: the tier is written unbound instead, and the note says so.
+        QString vocabulary = t.vocabulary;
+        if (!vocabulary.isEmpty() && !m_set.vocabularyOf(t)) {
+            note(tr("tier '%1' is bound to vocabulary '%2', which the annotations do not hold: written without it")
+                     .arg(t.name, vocabulary));
+            vocabulary.clear();
+        }
         for (const LinguisticType &lt : m_set.eaf.linguisticTypes)
-            if (lt.id == t.linguisticType && lt.vocabulary == t.vocabulary)
+            if (lt.id == t.linguisticType && lt.vocabulary == vocabulary)
                 return lt.id;
         LinguisticType lt;
-        lt.id = t.vocabulary.isEmpty() ? QStringLiteral("default-lt") : QStringLiteral("aubs-cv-") + t.vocabulary;
-        lt.vocabulary = t.vocabulary;
+        lt.id = vocabulary.isEmpty() ? QStringLiteral("default-lt") : QStringLiteral("aubs-cv-") + vocabulary;
+        lt.vocabulary = vocabulary;
         const auto same = [&](const LinguisticType &o) { return o.id == lt.id; };
         const bool taken = std::any_of(m_set.eaf.linguisticTypes.begin(), m_set.eaf.linguisticTypes.end(), same);
         if (!taken && std::none_of(m_extraTypes.begin(), m_extraTypes.end(), same))

@@ -270,6 +270,23 @@ private slots:
         }
     }
 
+    // A tier bound to a vocabulary the set lacks (openFacePresenceTier without facs::vocabulary())
+    // is written unbound with a note, so the file still opens, instead of a dangling reference.
+    void danglingVocabularyIsWrittenUnbound()
+    {
+        AnnotationSet set;
+        Tier t(QStringLiteral("AUs"), TierKind::Facs);
+        t.vocabulary = QStringLiteral("FACS");
+        t.insert(aubs::annotation::test::span(0.5, 1.0, QStringLiteral("AU12")));
+        set.addTier(t);
+        QStringList notes;
+        const AnnotationSet back = parseEaf(eafBytes(set, &notes), QStringLiteral("dangling.eaf"));
+        QVERIFY(notes.join(' ').contains(QStringLiteral("vocabulary 'FACS'")));
+        QCOMPARE(back.tiers.size(), 1);
+        QCOMPARE(back.tiers[0].annotations().size(), size_t(1));
+        QVERIFY(back.tiers[0].vocabulary.isEmpty());
+    }
+
     void missingFileIsAFileError()
     {
         QVERIFY_THROWS_EXCEPTION(aubs::FileError, readEaf(QStringLiteral("/nonexistent/x.eaf")));
