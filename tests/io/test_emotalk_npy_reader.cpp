@@ -2,31 +2,18 @@
 #include "core/io/format.h"
 #include "core/model/vocabulary.h"
 #include "io_test_support.h"
+#include "npy_fixture.h"
 
 #include <QTest>
-#include <QtEndian>
 #include <cmath>
 #include <cstring>
 
 using namespace aubs;
 using aubs::test::expectFileError;
+using aubs::test::npyBytes;
 using aubs::test::writeFile;
 
 namespace {
-
-// An .npy as numpy.save writes it: magic, version 1.0, a space-padded dict ending in '\n' so
-// that the data starts at a multiple of 64.
-QByteArray npy(const QByteArray &descr, bool fortran, const QByteArray &shape, const QByteArray &data)
-{
-    QByteArray dict = "{'descr': '" + descr + "', 'fortran_order': " + (fortran ? "True" : "False") + ", 'shape': " + shape + ", }";
-    while ((10 + dict.size() + 1) % 64 != 0)
-        dict += ' ';
-    dict += '\n';
-    QByteArray out("\x93NUMPY\x01\x00", 8);
-    const quint16 len = qToLittleEndian<quint16>(quint16(dict.size()));
-    out.append(reinterpret_cast<const char *>(&len), 2);
-    return out + dict + data;
-}
 
 // value(r, c) = r + c / 100, element (r, c) of an N x 52 array in the given order and type.
 template <typename T>
@@ -54,11 +41,11 @@ private slots:
     void readsAndReordersToCanonical_data()
     {
         QTest::addColumn<QByteArray>("bytes");
-        QTest::newRow("f4 C") << npy("<f4", false, "(5, 52)", matrix<float>(5, false));
-        QTest::newRow("f8 C") << npy("<f8", false, "(5, 52)", matrix<double>(5, false));
-        QTest::newRow("f4 Fortran") << npy("<f4", true, "(5, 52)", matrix<float>(5, true));
-        QTest::newRow("f4 big-endian") << npy(">f4", false, "(5, 52)", matrix<float>(5, false, true));
-        QTest::newRow("batch of one") << npy("<f4", false, "(1, 5, 52)", matrix<float>(5, false));
+        QTest::newRow("f4 C") << npyBytes("<f4", false, "(5, 52)", matrix<float>(5, false));
+        QTest::newRow("f8 C") << npyBytes("<f8", false, "(5, 52)", matrix<double>(5, false));
+        QTest::newRow("f4 Fortran") << npyBytes("<f4", true, "(5, 52)", matrix<float>(5, true));
+        QTest::newRow("f4 big-endian") << npyBytes(">f4", false, "(5, 52)", matrix<float>(5, false, true));
+        QTest::newRow("batch of one") << npyBytes("<f4", false, "(1, 5, 52)", matrix<float>(5, false));
     }
     void readsAndReordersToCanonical()
     {
@@ -85,11 +72,11 @@ private slots:
             const QString path = writeFile(dir, QString::fromLatin1(name), bytes);
             QVERIFY2(expectFileError([&] { readTrack(path, Format::EmoTalkNpy); }, path, 0, 0, QString::fromLatin1(what)), name);
         };
-        check("shape.npy", npy("<f4", false, "(5, 51)", matrix<float>(5, false).left(5 * 51 * 4)), "N x 52");
-        check("int.npy", npy("<i4", false, "(5, 52)", matrix<float>(5, false)), "float32");
-        check("short.npy", npy("<f4", false, "(5, 52)", matrix<float>(4, false)), "truncated");
+        check("shape.npy", npyBytes("<f4", false, "(5, 51)", matrix<float>(5, false).left(5 * 51 * 4)), "N x 52");
+        check("int.npy", npyBytes("<i4", false, "(5, 52)", matrix<float>(5, false)), "float32");
+        check("short.npy", npyBytes("<f4", false, "(5, 52)", matrix<float>(4, false)), "truncated");
         check("magic.npy", "\x93NUMPY\x01", "magic");
-        check("huge.npy", npy("<f4", false, "(100000000000, 52)", QByteArray()), "truncated");
+        check("huge.npy", npyBytes("<f4", false, "(100000000000, 52)", QByteArray()), "truncated");
     }
 
     void nanIsInvalid()
@@ -98,7 +85,7 @@ private slots:
         QByteArray data = matrix<float>(3, false);
         const float nan = std::numeric_limits<float>::quiet_NaN();
         std::memcpy(data.data() + (52 + 7) * 4, &nan, 4);
-        const Track t = readTrack(writeFile(dir, QStringLiteral("nan.npy"), npy("<f4", false, "(3, 52)", data)));
+        const Track t = readTrack(writeFile(dir, QStringLiteral("nan.npy"), npyBytes("<f4", false, "(3, 52)", data)));
         QCOMPARE(t.invalidCount(), 1);
         QVERIFY(!t.isValid(1));
     }

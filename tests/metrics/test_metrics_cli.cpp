@@ -3,6 +3,7 @@
 // outputs, shards merged back, and a bad file reported by name.
 
 #include "core/model/vocabulary.h"
+#include "npy_fixture.h"
 
 #include <QDir>
 #include <QFile>
@@ -45,22 +46,15 @@ void writeNpy(const QString &path, int frames60)
     const QStringList alpha = aubs::vocab::arkitAlphabeticalOrder();
     const QStringList live = aubs::vocab::arkitLiveLinkOrder();
     const int n = frames60 / 2;
-    QByteArray header = QStringLiteral("{'descr': '<f4', 'fortran_order': False, 'shape': (%1, 52), }").arg(n).toLatin1();
-    while ((10 + header.size() + 1) % 64)
-        header += ' ';
-    header += '\n';
-    QByteArray out("\x93NUMPY\x01\x00", 8);
-    out += char(header.size() & 0xff);
-    out += char(header.size() >> 8);
-    out += header;
+    QByteArray data;
     for (int i = 0; i < n; ++i)
         for (int c = 0; c < 52; ++c) {
             const float v = float(value(int(live.indexOf(alpha[c])), 2 * i));
-            out.append(reinterpret_cast<const char *>(&v), 4);
+            data.append(reinterpret_cast<const char *>(&v), 4);
         }
     QFile f(path);
     QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write(out);
+    f.write(aubs::test::npyBytes("<f4", false, QStringLiteral("(%1, 52)").arg(n).toLatin1(), data));
 }
 
 struct Run {
