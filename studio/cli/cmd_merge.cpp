@@ -51,7 +51,7 @@ int run(const QStringList &args)
     return kExitOk;
 }
 
-CommandRegistration reg("merge", "Combine shard outputs of `aubs metrics --shard` into one result", &run);
+CommandRegistration reg("merge", "combine shard outputs of `aubs metrics --shard` into one result", &run);
 
 }  // namespace
 }  // namespace aubs::cli

@@ -105,7 +105,7 @@ int run(const QStringList &args)
 }
 
 // needsGui: the PDF is drawn with Qt Gui (offscreen platform, no display needed).
-CommandRegistration reg("report", "HTML + PDF comparison report with plots, tables and provenance", &run, true);
+CommandRegistration reg("report", "comparison report (HTML + PDF) with plots, tables and provenance", &run, true);
 
 }  // namespace
 }  // namespace aubs::cli

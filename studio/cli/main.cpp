@@ -23,8 +23,11 @@ void printUsage()
     QString text = QStringLiteral("Usage: aubs <command> [options]\n\n"
                                   "aubs-studio's command line: inspect, convert, align and measure facial\n"
                                   "action-unit and ARKit blend-shape data.\n\nCommands:\n");
+    qsizetype width = 0;  // the longest name, so that every summary starts in one column
     for (const Command &c : list)
-        text += QStringLiteral("  %1%2\n").arg(c.name, -10).arg(c.summary);
+        width = std::max(width, c.name.size());
+    for (const Command &c : list)
+        text += QStringLiteral("  %1  %2\n").arg(c.name, -int(width)).arg(c.summary);
     text += QStringLiteral("\n`aubs <command> --help` describes each command.\n"
                            "Exit codes: 0 success, 1 internal failure, 2 bad input or usage.\n");
     std::fputs(text.toUtf8().constData(), stdout);
