@@ -1,5 +1,6 @@
 #include "widgets/annotation/annotation_tracks_view.h"
 
+#include "widgets/timeline/clock_axis.h"
 #include "widgets/annotation/session_annotations.h"
 #include "widgets/session/session.h"
 #include "widgets/timeline/timeline_view.h"
@@ -16,8 +17,8 @@ using namespace annotation;
 
 namespace {
 
-constexpr int kGutter = 210;  // as the timeline's, so the two line up without a timeline too
-constexpr int kMargin = 8;
+constexpr int kGutter = ClockAxis::kGutter;  // the timeline's, so the two line up
+constexpr int kMargin = ClockAxis::kMargin;
 constexpr int kRow = 24;
 constexpr int kEdge = 4;      // pixels within which a press grabs an annotation's edge
 
@@ -106,18 +107,14 @@ double AnnotationTracksView::xOf(double seconds) const
 {
     if (m_timeline)
         return mapFromGlobal(m_timeline->mapToGlobal(QPointF(m_timeline->xOf(seconds), 0))).x();
-    const Clock &c = *m_annotations.session().clock();
-    const double span = std::max(1e-6, c.rangeEnd() - c.rangeStart());
-    return kGutter + (seconds - c.rangeStart()) / span * (width() - kGutter - kMargin);
+    return ClockAxis::of(*m_annotations.session().clock(), width()).xOf(seconds);
 }
 
 double AnnotationTracksView::timeAtX(double x) const
 {
     if (m_timeline)
         return m_timeline->timeAtX(m_timeline->mapFromGlobal(mapToGlobal(QPointF(x, 0))).x());
-    const Clock &c = *m_annotations.session().clock();
-    const double span = std::max(1e-6, c.rangeEnd() - c.rangeStart());
-    return c.rangeStart() + (x - kGutter) / std::max(1, width() - kGutter - kMargin) * span;
+    return ClockAxis::of(*m_annotations.session().clock(), width()).timeAtX(x);
 }
 
 QRect AnnotationTracksView::rowRect(int tierIndex) const

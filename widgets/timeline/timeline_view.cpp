@@ -1,5 +1,6 @@
 #include "widgets/timeline/timeline_view.h"
 
+#include "widgets/timeline/clock_axis.h"
 #include "core/io/file_error.h"
 #include "core/project/project.h"
 #include "widgets/session/session.h"
@@ -16,10 +17,10 @@
 namespace aubs {
 
 namespace {
-constexpr int kGutter = 210;   // track names
+constexpr int kGutter = ClockAxis::kGutter;  // track names
 constexpr int kRuler = 24;
 constexpr int kRow = 22;
-constexpr int kMargin = 8;
+constexpr int kMargin = ClockAxis::kMargin;
 
 // A "nice" tick step (1, 2 or 5 x 10^k seconds) giving about one tick per minPixels.
 double tickStep(double secondsPerPixel, double minPixels)
@@ -60,19 +61,9 @@ QSize TimelineView::minimumSizeHint() const
     return {300, kRuler + kRow * std::max(1, m_session.trackCount()) + 4};
 }
 
-double TimelineView::xOf(double seconds) const
-{
-    const Clock &c = *m_session.clock();
-    const double span = std::max(1e-6, c.rangeEnd() - c.rangeStart());
-    return kGutter + (seconds - c.rangeStart()) / span * (width() - kGutter - kMargin);
-}
+double TimelineView::xOf(double seconds) const { return ClockAxis::of(*m_session.clock(), width()).xOf(seconds); }
 
-double TimelineView::timeAtX(double x) const
-{
-    const Clock &c = *m_session.clock();
-    const double span = std::max(1e-6, c.rangeEnd() - c.rangeStart());
-    return c.rangeStart() + (x - kGutter) / std::max(1, width() - kGutter - kMargin) * span;
-}
+double TimelineView::timeAtX(double x) const { return ClockAxis::of(*m_session.clock(), width()).timeAtX(x); }
 
 QRect TimelineView::rowRect(int trackIndex) const
 {
