@@ -9,8 +9,9 @@ RecordingMetrics evaluate(const AlignedPair &a, const MetricOptions &options)
     m.groundTruthFrames = a.groundTruthFrames;
     m.predictionFrames = a.predictionFrames;
     m.droppedInvalid = a.droppedInvalid;
-    m.overall = pooledScores(a.groundTruth, a.prediction, options.activation);
-    m.channels = channelScores(a.groundTruth, a.prediction, a.channels, options.activation);
+    RecordingScores scores = scoreRecording(a.groundTruth, a.prediction, a.channels, options.activation);
+    m.overall = scores.overall;
+    m.channels = std::move(scores.channels);
     m.missingChannels = a.missingInGroundTruth + a.missingInPrediction;
     m.missingChannels.removeDuplicates();
     return m;

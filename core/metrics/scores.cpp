@@ -76,34 +76,91 @@ void centre(const double *t, const double *p, Eigen::Index n, double meanT, doub
     }
 }
 
+// One column's sums and centred sums (two passes over it).
+struct ColumnStats {
+    Sums sums;
+    Centred centred;
+};
+
+ColumnStats columnStats(const double *t, const double *p, Eigen::Index n, const ActivationRule &rule)
+{
+    ColumnStats c;
+    accumulate(t, p, n, rule, c.sums);
+    if (c.sums.n > 0)
+        centre(t, p, n, c.sums.sumT / double(c.sums.n), c.sums.sumP / double(c.sums.n), c.centred);
+    return c;
+}
+
+// The pooled (flattened) scores from the columns' stats, without another pass over the data:
+// sums add up, and centred sums about the pooled means follow from each column's by the
+// parallel-variance identity ss = sum_j [ss_j + n_j (mean_j - mean)(mean'_j - mean')] (Chan et
+// al.), which keeps the second pass's accuracy.
+Scores pooledFrom(const std::vector<ColumnStats> &columns)
+{
+    Sums all;
+    for (const ColumnStats &c : columns) {
+        const Sums &s = c.sums;
+        all.n += s.n;
+        all.sumT += s.sumT;
+        all.sumP += s.sumP;
+        all.sumTT += s.sumTT;
+        all.sumPP += s.sumPP;
+        all.sumTP += s.sumTP;
+        all.sumSq += s.sumSq;
+        all.sumAbs += s.sumAbs;
+        all.activeT += s.activeT;
+        all.activeP += s.activeP;
+        all.activeBoth += s.activeBoth;
+    }
+    Centred pooled;
+    if (all.n > 0) {
+        const double meanT = all.sumT / double(all.n), meanP = all.sumP / double(all.n);
+        for (const ColumnStats &c : columns) {
+            if (c.sums.n == 0)
+                continue;
+            const double n = double(c.sums.n), dt = c.sums.sumT / n - meanT, dp = c.sums.sumP / n - meanP;
+            pooled.ssT += c.centred.ssT + n * dt * dt;
+            pooled.ssP += c.centred.ssP + n * dp * dp;
+            pooled.sp += c.centred.sp + n * dt * dp;
+        }
+    }
+    return finish(all, pooled, /*paperZeroDivision=*/true, /*withPearson=*/false);
+}
+
+std::vector<ColumnStats> allColumns(const Eigen::MatrixXd &gt, const Eigen::MatrixXd &pred, const ActivationRule &rule)
+{
+    std::vector<ColumnStats> columns;
+    columns.reserve(size_t(gt.cols()));
+    for (Eigen::Index j = 0; j < gt.cols(); ++j)
+        columns.push_back(columnStats(gt.col(j).data(), pred.col(j).data(), gt.rows(), rule));
+    return columns;
+}
+
 }  // namespace
 
 Scores pooledScores(const Eigen::MatrixXd &gt, const Eigen::MatrixXd &pred, const ActivationRule &rule)
 {
-    Sums s;
     // Column-major storage: the flattened order differs from the paper's row-major view, which
     // changes nothing but the summation order of the same values.
-    accumulate(gt.data(), pred.data(), gt.size(), rule, s);
-    Centred c;
-    if (s.n > 0)
-        centre(gt.data(), pred.data(), gt.size(), s.sumT / double(s.n), s.sumP / double(s.n), c);
-    return finish(s, c, /*paperZeroDivision=*/true, /*withPearson=*/false);
+    return pooledFrom(allColumns(gt, pred, rule));
 }
 
 std::vector<ChannelScores> channelScores(const Eigen::MatrixXd &gt, const Eigen::MatrixXd &pred,
                                          const QStringList &names, const ActivationRule &rule)
 {
-    std::vector<ChannelScores> out;
-    out.reserve(size_t(gt.cols()));
-    for (Eigen::Index j = 0; j < gt.cols(); ++j) {
-        Sums s;
-        accumulate(gt.col(j).data(), pred.col(j).data(), gt.rows(), rule, s);
-        Centred c;
-        if (s.n > 0)
-            centre(gt.col(j).data(), pred.col(j).data(), gt.rows(), s.sumT / double(s.n),
-                   s.sumP / double(s.n), c);
-        out.push_back({names.value(int(j)), finish(s, c, /*paperZeroDivision=*/false, /*withPearson=*/true)});
-    }
+    return scoreRecording(gt, pred, names, rule).channels;
+}
+
+RecordingScores scoreRecording(const Eigen::MatrixXd &gt, const Eigen::MatrixXd &pred, const QStringList &names,
+                               const ActivationRule &rule)
+{
+    const std::vector<ColumnStats> columns = allColumns(gt, pred, rule);
+    RecordingScores out;
+    out.overall = pooledFrom(columns);
+    out.channels.reserve(columns.size());
+    for (size_t j = 0; j < columns.size(); ++j)
+        out.channels.push_back({names.value(int(j)), finish(columns[j].sums, columns[j].centred, /*paperZeroDivision=*/false,
+                                                            /*withPearson=*/true)});
     return out;
 }
 

@@ -57,4 +57,12 @@ Scores pooledScores(const Eigen::MatrixXd &gt, const Eigen::MatrixXd &pred, cons
 std::vector<ChannelScores> channelScores(const Eigen::MatrixXd &gt, const Eigen::MatrixXd &pred,
                                          const QStringList &names, const ActivationRule &rule);
 
+struct RecordingScores {
+    Scores overall;                       // as pooledScores
+    std::vector<ChannelScores> channels;  // as channelScores
+};
+// Both at once, with one pass pair over the data (evaluate's path).
+RecordingScores scoreRecording(const Eigen::MatrixXd &gt, const Eigen::MatrixXd &pred, const QStringList &names,
+                               const ActivationRule &rule);
+
 }  // namespace aubs::metrics

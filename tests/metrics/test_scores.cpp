@@ -3,6 +3,7 @@
 #include "core/metrics/scores.h"
 
 #include <QTest>
+#include <random>
 #include <cmath>
 
 using namespace aubs::metrics;
@@ -42,6 +43,37 @@ private slots:
         QCOMPARE(s.recall, 1.0);
         QCOMPARE(s.values, qint64(4));
         QVERIFY(std::isnan(s.pearson));
+    }
+
+    // The pooled scores come from per-column sums (no second pass over the flattened data):
+    // they equal a direct two-pass computation in long double, also when the columns' means
+    // are far apart and their spread small (where a careless one-pass formula loses digits).
+    void pooledFromColumnsEqualsFlattenedTwoPass()
+    {
+        std::mt19937 rng(5);
+        std::normal_distribution<double> noise(0.0, 1e-3);
+        Eigen::MatrixXd t(500, 52), p(500, 52);
+        for (int c = 0; c < 52; ++c)
+            for (int r = 0; r < 500; ++r) {
+                t(r, c) = 100.0 * c + noise(rng);
+                p(r, c) = t(r, c) + noise(rng);
+            }
+        long double mean = 0, ssTot = 0, ssRes = 0;
+        for (Eigen::Index i = 0; i < t.size(); ++i)
+            mean += t.data()[i];
+        mean /= t.size();
+        for (Eigen::Index i = 0; i < t.size(); ++i) {
+            ssTot += (t.data()[i] - mean) * (t.data()[i] - mean);
+            ssRes += (p.data()[i] - t.data()[i]) * (p.data()[i] - t.data()[i]);
+        }
+        const double r2 = double(1.0L - ssRes / ssTot);
+        const Scores s = pooledScores(t, p, {});
+        QVERIFY2(std::abs(s.r2 - r2) <= 1e-12 * std::abs(r2), qPrintable(QString::number(s.r2 - r2)));
+        const RecordingScores both = scoreRecording(t, p, QStringList(), {});
+        QCOMPARE(both.overall.r2, s.r2);
+        QCOMPARE(both.overall.rmse, s.rmse);
+        QCOMPARE(both.channels.size(), size_t(52));
+        QCOMPARE(both.channels[7].scores.pearson, channelScores(t, p, QStringList(), {})[7].scores.pearson);
     }
 
     void activationIsExactZeroByDefault()
