@@ -7,7 +7,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFormLayout>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QTableWidget>
@@ -74,10 +74,20 @@ AgreementView::AgreementView(SessionAnnotations &annotations, QWidget *parent)
     m_threshold->setSingleStep(0.25);
     m_threshold->setValue(1.0);
     m_threshold->setToolTip(tr("OpenFace intensity (0-5) from which an AU counts as present"));
-    auto *form = new QFormLayout;
-    form->addRow(tr("Coding (reference):"), m_reference);
-    form->addRow(tr("Compare with:"), m_other);
-    form->addRow(tr("Intensity threshold:"), m_threshold);
+    // One row of controls: the panel shares its height with the annotation tracks above.
+    auto *controls = new QHBoxLayout;
+    controls->addWidget(new QLabel(tr("Coding:"), this));
+    controls->addWidget(m_reference, 1);
+    controls->addWidget(new QLabel(tr("against"), this));
+    controls->addWidget(m_other, 2);
+    controls->addWidget(new QLabel(tr("threshold"), this));
+    controls->addWidget(m_threshold);
+    m_reference->setToolTip(tr("The coding tier taken as the reference (precision and recall count against it)"));
+    m_other->setToolTip(tr("An OpenFace track (AU presence, or intensity at the threshold) or a second coder's tier"));
+    m_reference->setMinimumContentsLength(8);
+    m_other->setMinimumContentsLength(12);
+    m_reference->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_other->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     const QStringList header{tr("AU / label"), tr("kappa"), tr("precision"), tr("recall"), tr("F1"), tr("events ref."),
                              tr("events other"), tr("matched"), tr("|onset| s"), tr("|offset| s")};
     m_table->setColumnCount(int(header.size()));
@@ -87,8 +97,10 @@ AgreementView::AgreementView(SessionAnnotations &annotations, QWidget *parent)
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_summary->setWordWrap(true);
+    m_table->setMinimumHeight(40);
     auto *layout = new QVBoxLayout(this);
-    layout->addLayout(form);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->addLayout(controls);
     layout->addWidget(m_summary);
     layout->addWidget(m_table, 1);
 
