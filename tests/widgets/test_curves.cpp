@@ -2,6 +2,7 @@
 // seek, linked time axes, error shading, offsets and invalid samples.
 #include "widget_fixtures.h"
 #include "widgets/curves/channel_list.h"
+#include "widgets/curves/column_graph.h"
 #include "widgets/curves/curves_widget.h"
 #include "widgets/session/session.h"
 
@@ -98,16 +99,65 @@ private slots:
     {
         m_session->setShownChannels({"jawOpen"});
         m_curves->setTimeRange(0.0, 10.0);
-        QCPGraph *prediction = m_curves->plot()->graph(1);
+        auto *prediction = qobject_cast<ColumnGraph *>(m_curves->plot()->graph(1));
+        QVERIFY(prediction);
         QCOMPARE(prediction->name(), QString("model"));
-        QCOMPARE(prediction->channelFillGraph(), m_curves->plot()->graph(0));
+        QCOMPARE(prediction->errorBandGraph(), m_curves->plot()->graph(0));
         m_curves->plot()->replot();
         const int shaded = test::tintedPixels(m_curves->plot()->grab().toImage(), m_curves->plot()->rect());
         m_curves->setShadeError(false);
-        QVERIFY(!prediction->channelFillGraph());
+        QVERIFY(!prediction->errorBandGraph());
         m_curves->plot()->replot();
         const int plain = test::tintedPixels(m_curves->plot()->grab().toImage(), m_curves->plot()->rect());
         QVERIFY2(shaded > plain * 1.5, qPrintable(QString("%1 vs %2").arg(shaded).arg(plain)));
+    }
+
+    // 10,000 samples on a few hundred pixels: one sample of 1.0 among 0.2s is drawn at full height,
+    // and a run of invalid samples is a gap, not a line.
+    void decimationKeepsSpikesAndGaps()
+    {
+        ChannelMatrix v(10000, 1);
+        v.setConstant(0.2f);
+        v(5000, 0) = 1.0f;
+        auto track = std::make_shared<Track>(QStringList{"jawOpen"}, v, regularTimestamps(10000, 60.0), 60.0,
+                                             TrackKind::BlendShapes);
+        for (int i = 7000; i < 8000; ++i)
+            track->setValid(i, false);
+        Session session;
+        RecordingTrack rt;
+        rt.name = "truth";
+        rt.role = TrackRole::GroundTruth;
+        rt.track = track;
+        session.addTrack(rt);
+        CurvesWidget curves(session);
+        curves.resize(500, 300);
+        curves.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&curves));
+        session.setShownChannels({"jawOpen"});
+        curves.setTimeRange(0.0, 10000 / 60.0);
+        curves.plot()->replot();
+        const QImage image = curves.plot()->grab().toImage();
+        QCPAxisRect *rect = curves.plot()->axisRect(0);
+        QCPAxis *x = rect->axis(QCPAxis::atBottom), *y = rect->axis(QCPAxis::atLeft);
+        QVERIFY(rect->width() < 500);  // about 20 samples per pixel column
+        const auto dark = [&](double key, double value) {
+            const int px = int(x->coordToPixel(key)), py = int(y->coordToPixel(value));
+            for (int dx = -1; dx <= 1; ++dx)
+                for (int dy = -1; dy <= 1; ++dy) {
+                    const QColor c = image.pixelColor(px + dx, py + dy);
+                    if (std::max({c.red(), c.green(), c.blue()}) < 120)
+                        return true;
+                }
+            return false;
+        };
+        const double spike = 5000 / 60.0;
+        QVERIFY(dark(spike, 0.2));
+        QVERIFY(dark(spike, 0.6));  // a line up to the spike, not a dot
+        QVERIFY(dark(spike, 0.99));
+        QVERIFY(!dark(spike - 5.0, 0.6));
+        QVERIFY(dark(60.0, 0.2));
+        QVERIFY(!dark(7500 / 60.0, 0.2));  // the invalid samples
+        QVERIFY(dark(8100 / 60.0, 0.2));
     }
 
     void offsetsShiftTheCurves()

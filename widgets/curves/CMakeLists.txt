@@ -1,3 +1,4 @@
 target_sources(aubs_widgets PRIVATE
   channel_list.cpp
+  column_graph.cpp
   curves_widget.cpp)

@@ -2,6 +2,7 @@
 
 #include "core/model/vocabulary.h"
 #include "widgets/curves/channel_mime.h"
+#include "widgets/curves/column_graph.h"
 #include "widgets/session/session.h"
 #include "widgets/session/track_style.h"
 
@@ -69,10 +70,10 @@ CurvesWidget::CurvesWidget(Session &session, QWidget *parent)
 {
     setAcceptDrops(true);
     m_plot->setAcceptDrops(false);  // drops reach this widget
-    // Speed: no antialiasing anywhere (the notes measured it as the largest cost), fast polylines,
-    // cached tick labels; adaptive sampling is on by default in QCPGraph.
+    // Speed: no antialiasing anywhere (the notes measured it as the largest cost), cached tick
+    // labels, and curves drawn by ColumnGraph one pixel column at a time (see column_graph.h).
     m_plot->setNotAntialiasedElements(QCP::aeAll);
-    m_plot->setPlottingHints(QCP::phFastPolylines | QCP::phCacheLabels);
+    m_plot->setPlottingHints(QCP::phCacheLabels);
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     m_plot->plotLayout()->clear();
     m_plot->addLayer(QStringLiteral("cursor"), m_plot->layer(QStringLiteral("main")), QCustomPlot::limAbove);
@@ -250,7 +251,7 @@ void CurvesWidget::addGraphs(Panel &panel, const QString &channel, bool rightAxi
         const RecordingTrack &rt = m_session.track(t);
         if (!rt.track || rt.track->channelIndex(channel) < 0)
             continue;
-        QCPGraph *g = m_plot->addGraph(x, y);
+        auto *g = new ColumnGraph(x, y);  // registers itself with the plot
         QPen pen(trackColour(m_session, t));
         pen.setWidthF(rt.role == TrackRole::GroundTruth ? 1.6 : 1.2);
         if (rightAxis)
@@ -283,7 +284,7 @@ void CurvesWidget::fillGraphData(QCPGraph *graph, int trackIndex, const QString 
 void CurvesWidget::applyShading()
 {
     for (Panel &panel : m_panels) {
-        QCPGraph *truth = nullptr;
+        ColumnGraph *truth = nullptr;
         for (auto [t, g] : panel.graphs)
             if (m_session.track(t).role == TrackRole::GroundTruth && g->property("channel") == panel.channel) {
                 truth = g;
@@ -294,8 +295,7 @@ void CurvesWidget::applyShading()
                                && g->property("channel") == panel.channel;
             QColor fill = trackColour(m_session, t);
             fill.setAlpha(55);
-            g->setBrush(shade ? QBrush(fill) : QBrush(Qt::NoBrush));
-            g->setChannelFillGraph(shade ? truth : nullptr);
+            g->setErrorBand(shade ? truth : nullptr, fill);
         }
     }
 }

@@ -12,6 +12,7 @@
 // - Channels dropped onto a plot are overlaid on it; a channel of another scale (an AU on a blend
 //   shape) gets the right-hand axis.
 // - Error shading fills between ground truth and each prediction.
+// - Curves are ColumnGraphs: drawn per pixel column, min/max envelope kept (column_graph.h).
 // Samples marked invalid are drawn as gaps (NaN), never as values.
 
 #include <QHash>
@@ -27,6 +28,7 @@ class QLabel;
 
 namespace aubs {
 
+class ColumnGraph;
 class Session;
 
 class CurvesWidget : public QWidget {
@@ -57,7 +59,7 @@ private:
         QStringList overlays;
         QCPAxisRect *rect = nullptr;
         QCPItemStraightLine *cursor = nullptr;
-        std::vector<std::pair<int, QCPGraph *>> graphs;  // track index, graph
+        std::vector<std::pair<int, ColumnGraph *>> graphs;  // track index, graph
     };
 
     void rebuild();
