@@ -26,6 +26,8 @@ public:
     // True when the frame on screen is the one the clock asks for (or there is nothing to show).
     bool isSettled() const;
     const QImage &image() const { return m_image; }
+    // The decoding thread (nullptr: no video), e.g. for its cache statistics.
+    const VideoWorker *worker() const { return m_worker.get(); }
 
 protected:
     void paintEvent(QPaintEvent *event) override;

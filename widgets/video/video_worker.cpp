@@ -2,6 +2,7 @@
 
 #include "core/io/file_error.h"
 #include "core/video/frame_decoder.h"
+#include "widgets/video/display_frame_cache.h"
 
 #include <QElapsedTimer>
 #include <opencv2/imgproc.hpp>
@@ -19,7 +20,24 @@ qint64 monotonicNs()
     return timer.nsecsElapsed();
 }
 
-VideoWorker::VideoWorker(QString path, QObject *parent) : QThread(parent), m_path(std::move(path))
+namespace {
+
+// Scaled to the size the widget paints (never up: the widget scales up), as a QImage it owns.
+QImage displayImage(const cv::Mat &bgr, QSize size)
+{
+    cv::Mat scaled = bgr;
+    if (size.isValid() && (size.width() < bgr.cols || size.height() < bgr.rows)) {
+        const double k = std::min(double(size.width()) / bgr.cols, double(size.height()) / bgr.rows);
+        cv::resize(bgr, scaled, cv::Size(std::max(1, int(bgr.cols * k)), std::max(1, int(bgr.rows * k))), 0, 0,
+                   cv::INTER_LINEAR);
+    }
+    return QImage(scaled.data, scaled.cols, scaled.rows, int(scaled.step), QImage::Format_BGR888).copy();
+}
+
+}  // namespace
+
+VideoWorker::VideoWorker(QString path, qint64 cacheBytes, QObject *parent)
+    : QThread(parent), m_path(std::move(path)), m_cacheBytes(cacheBytes)
 {
 }
 
@@ -49,6 +67,12 @@ bool VideoWorker::isIdle() const
     return !m_pending && !m_busy;
 }
 
+VideoWorker::CacheStats VideoWorker::cacheStats() const
+{
+    QMutexLocker lock(&m_mutex);
+    return m_cacheStats;
+}
+
 void VideoWorker::run()
 {
     std::unique_ptr<FrameDecoder> decoder;
@@ -60,19 +84,42 @@ void VideoWorker::run()
         emit failed(e.toString());
         return;
     }
+    DisplayFrameCache cache(m_cacheBytes);
+    CacheStats stats;
+    stats.byteLimit = m_cacheBytes;
+    const auto decodeIntoCache = [&](int index) -> const DisplayFrameCache::Frame * {
+        const DecodedFrame f = decoder->frame(index);
+        if (!f.isValid() || f.index != index) {
+            cache.markUndecodable(index);
+            if (!f.isValid())
+                return nullptr;
+        }
+        cache.insert(f.index, {displayImage(f.bgr, cache.displaySize()), f.index, f.timestamp});
+        return cache.find(f.index);
+    };
     int lastIndex = -1;
-    QSize lastSize;
+    bool started = false;  // the cache fills only around a frame that was asked for
     for (;;) {
         double seconds;
         QSize size;
         qint64 requestedAt;
+        const int fill = started ? cache.nextToFill(decoder->info().frameCount) : -1;
         {
             QMutexLocker lock(&m_mutex);
             m_busy = false;
-            while (!m_pending && !m_stop)
+            stats.frames = cache.frameCount();
+            stats.bytes = cache.bytes();
+            stats.complete = started && fill < 0;
+            m_cacheStats = stats;
+            while (!m_pending && !m_stop && fill < 0)
                 m_wake.wait(&m_mutex);
             if (m_stop)
                 return;
+            if (!m_pending) {
+                lock.unlock();
+                decodeIntoCache(fill);  // one frame, then look at the requests again
+                continue;
+            }
             seconds = m_seconds;
             size = m_size;
             requestedAt = m_requestedAt;
@@ -80,22 +127,23 @@ void VideoWorker::run()
             m_busy = true;
         }
         const int index = decoder->frameIndexAt(seconds);
-        if (index == lastIndex && size == lastSize)
-            continue;  // already shown
-        const DecodedFrame f = decoder->frame(index);
-        if (!f.isValid())
-            continue;
-        // Scale on this thread to the size the widget paints (never up: the widget scales up).
-        cv::Mat scaled = f.bgr;
-        if (size.isValid() && (size.width() < f.bgr.cols || size.height() < f.bgr.rows)) {
-            const double k = std::min(double(size.width()) / f.bgr.cols, double(size.height()) / f.bgr.rows);
-            cv::resize(f.bgr, scaled, cv::Size(std::max(1, int(f.bgr.cols * k)), std::max(1, int(f.bgr.rows * k))), 0, 0,
-                       cv::INTER_LINEAR);
+        started = true;
+        cache.setCursor(index);
+        if (size != cache.displaySize()) {
+            cache.setDisplaySize(size);
+            lastIndex = -1;
         }
-        const QImage image = QImage(scaled.data, scaled.cols, scaled.rows, int(scaled.step), QImage::Format_BGR888).copy();
+        if (index == lastIndex)
+            continue;  // already shown
+        const DisplayFrameCache::Frame *frame = cache.find(index);
+        if (frame)
+            ++stats.hits;
+        else
+            ++stats.misses, frame = decodeIntoCache(index);
+        if (!frame)
+            continue;
         lastIndex = index;
-        lastSize = size;
-        emit frameReady(image, f.index, f.timestamp, requestedAt);
+        emit frameReady(frame->image, frame->index, frame->timestamp, requestedAt);
     }
 }
 

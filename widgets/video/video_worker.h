@@ -3,6 +3,13 @@
 // wins": while a frame is being decoded, newer requests replace older ones, so a fast scrub
 // decodes only the frames it can show and the display catches up as soon as the mouse stops.
 // Frames are scaled to the requested size and converted to QImage on the worker, not the GUI thread.
+//
+// Between requests the same thread fills a DisplayFrameCache around the last requested frame,
+// reading forward without seeking (the cheapest way through a long-GOP H.264 stream), one frame at
+// a time so that a request never waits for more than one frame of filling. A requested frame in the
+// cache is shown at once; it is the exact frame (found by its decoded timestamp like any other),
+// only already scaled. One thread and one decoder: a second one would compete for the same two
+// cores and seek the same stream twice.
 
 #include <QImage>
 #include <QMutex>
@@ -16,13 +23,26 @@ namespace aubs {
 class VideoWorker : public QThread {
     Q_OBJECT
 public:
-    explicit VideoWorker(QString path, QObject *parent = nullptr);
+    // 256 MB: about 8 s of a 1080p video shown at 800x450, 2 s at full size.
+    static constexpr qint64 kDefaultCacheBytes = 256ll << 20;
+
+    explicit VideoWorker(QString path, qint64 cacheBytes = kDefaultCacheBytes, QObject *parent = nullptr);
     ~VideoWorker() override;  // stops and joins the thread
 
     // Thread-safe. videoSeconds is time on the video's own clock (clock time minus its offset).
     void request(double videoSeconds, QSize targetSize);
-    // True when no request is pending or being decoded.
+    // True when no request is pending or being decoded (filling the cache does not count).
     bool isIdle() const;
+
+    struct CacheStats {
+        int frames = 0;
+        qint64 bytes = 0;
+        qint64 byteLimit = 0;
+        int hits = 0;    // requests answered from the cache
+        int misses = 0;  // requests that had to be decoded
+        bool complete = false;  // the span around the cursor is filled
+    };
+    CacheStats cacheStats() const;
 
 signals:
     // requestedAtNs: QElapsedTimer-style monotonic time of the request this frame answers.
@@ -42,6 +62,8 @@ private:
     double m_seconds = 0.0;
     QSize m_size;
     qint64 m_requestedAt = 0;
+    const qint64 m_cacheBytes;
+    CacheStats m_cacheStats;  // published by the worker under m_mutex
 };
 
 // Monotonic nanoseconds (the clock of frameReady's requestedAtNs).

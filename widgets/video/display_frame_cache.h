@@ -1,0 +1,58 @@
+#pragma once
+// Decoded frames at the size the video panel paints them, kept around the cursor so that scrubbing
+// and playback within the cached span show the exact frame without decoding (as an editor's proxy
+// clips, e.g. Kdenlive's, but in memory and at display size).
+//
+// Bounded in bytes. The span kept is two thirds ahead of the cursor and one third behind it
+// (playback and forward scrubbing read ahead; the frames behind serve scrubbing back). When a
+// frame is added beyond the budget, the frame farthest from the cursor goes, frames behind
+// counting double. Used by the VideoWorker thread only (not thread-safe).
+
+#include <QHash>
+#include <QImage>
+#include <QSet>
+
+namespace aubs {
+
+class DisplayFrameCache {
+public:
+    struct Frame {
+        QImage image;
+        int index = -1;          // the decoded frame's number (from its timestamp)
+        double timestamp = 0.0;  // the decoded frame's presentation time (seconds)
+    };
+
+    explicit DisplayFrameCache(qint64 byteLimit) : m_limit(byteLimit) {}
+
+    // Frames kept at another size are dropped (the panel was resized).
+    void setDisplaySize(QSize size);
+    QSize displaySize() const { return m_size; }
+    void setCursor(int frameIndex) { m_cursor = frameIndex; }
+
+    const Frame *find(int index) const;
+    void insert(int index, Frame frame);
+    // A frame the decoder could not deliver under its own number (past the real end of a stream
+    // whose header promised more): never asked for again until the size changes.
+    void markUndecodable(int index) { m_undecodable.insert(index); }
+    // The next frame to decode in the background (-1: the span around the cursor is complete).
+    int nextToFill(int frameCount) const;
+
+    int frameCount() const { return int(m_frames.size()); }
+    qint64 bytes() const { return m_bytes; }
+    qint64 byteLimit() const { return m_limit; }
+
+private:
+    int distance(int index) const { return index >= m_cursor ? index - m_cursor : 2 * (m_cursor - index); }
+    // How many frames fit in the budget (at least 2), from the size of the frames held.
+    int capacity() const;
+
+    qint64 m_limit;
+    qint64 m_bytes = 0;
+    qint64 m_frameBytes = 0;
+    QSize m_size;
+    int m_cursor = 0;
+    QHash<int, Frame> m_frames;
+    QSet<int> m_undecodable;
+};
+
+}  // namespace aubs
