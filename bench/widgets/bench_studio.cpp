@@ -6,6 +6,7 @@
 //  3. playback of a 60 fps recording (1080p 60 fps video, a real Live Link Face capture and two
 //     predictions): frames shown against frames due, and whether the clock keeps real time.
 // Run: xvfb-run -a build/release/bench/widgets/bench_studio [--quick] [--only curves|scrub|playback]
+//      [--videos DIR]
 #include "core/project/project.h"
 #include "core/model/vocabulary.h"
 #include "widgets/curves/curves_widget.h"
@@ -15,6 +16,7 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QTemporaryDir>
 #include <QTextStream>
@@ -22,6 +24,7 @@
 #include <algorithm>
 #include <array>
 #include <ctime>
+#include <sys/resource.h>
 #include <functional>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -69,6 +72,13 @@ QString fmt(const Stats &s)
 double msSince(const QElapsedTimer &t)
 {
     return double(t.nsecsElapsed()) / 1e6;
+}
+
+double processCpuSeconds()
+{
+    rusage u;
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
 }
 
 double threadCpuMs()
@@ -237,13 +247,20 @@ QString writeVideo(const QString &dir, Content content, int frames, double fps, 
                              .arg(dir, content == Content::Camera ? QStringLiteral("camera") : QStringLiteral("noise"))
                              .arg(size.height)
                              .arg(fps);
+    if (QFileInfo::exists(path))
+        return path;  // --videos DIR: written by an earlier run
     cv::VideoWriter w(path.toStdString(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, size);
     if (!w.isOpened())
         return {};
     cv::Mat frame(size, CV_8UC3), background(size, CV_8UC3);
-    cv::Mat coarse(size / 16, CV_8UC3), grain(size, CV_8UC3);
+    cv::Mat coarse(size / 16, CV_8UC3);
     cv::randu(coarse, 40, 200);
     cv::resize(coarse, background, size, 0, 0, cv::INTER_CUBIC);
+    // Sensor noise, new every frame (a window at a random place in a larger noise image), so the
+    // encoder has to spend bits on it as on a real camera's picture.
+    cv::Mat grain(size * 2, CV_8SC3);
+    cv::randn(grain, 0, 3);
+    std::mt19937 rng(3);
     for (int i = 0; i < frames; ++i) {
         if (content == Content::Noise) {
             cv::randu(coarse, 0, 255);
@@ -254,8 +271,8 @@ QString writeVideo(const QString &dir, Content content, int frames, double fps, 
             cv::ellipse(frame, head, {size.width / 9, size.height / 4}, 8 * std::sin(i * 0.07), 0, 360, {150, 170, 210}, cv::FILLED);
             const int mouth = int(size.height / 40 * (1.2 + std::sin(i * 0.3)));
             cv::ellipse(frame, head + cv::Point(0, size.height / 9), {size.width / 30, mouth}, 0, 0, 360, {40, 40, 90}, cv::FILLED);
-            cv::randn(grain, 0, 4);
-            frame += grain;
+            const cv::Rect window(int(rng() % uint32_t(size.width)), int(rng() % uint32_t(size.height)), size.width, size.height);
+            cv::add(frame, grain(window), frame, cv::noArray(), CV_8UC3);
         }
         stampNumber(frame, i);
         w.write(frame);
@@ -343,7 +360,8 @@ void benchScrub(const QString &video, const QString &label, int stops, bool warm
     }
     std::sort(catchUp.begin(), catchUp.end());
     const double p95 = catchUp[std::min(catchUp.size() - 1, catchUp.size() * 95 / 100)];
-    out << "scrub " << label << (warm ? QStringLiteral(" (cache filled first: %1 s)").arg(fillSeconds, 0, 'f', 1) : " (cold)")
+    const double mbits = QFileInfo(video).size() * 8 / 1e6 / duration;
+    out << "scrub " << label << QStringLiteral(" (%1 Mbit/s)").arg(mbits, 0, 'f', 1) << (warm ? QStringLiteral(" (cache filled first: %1 s)").arg(fillSeconds, 0, 'f', 1) : " (cold)")
         << ", " << v.video->width << "x" << v.video->height << " with 52x2 curves, " << stops << " gestures: exact frame after "
         << fmt(stats(catchUp)) << ", p95 " << QString::number(p95, 'f', 1) << " ms; wrong number in pixels: " << wrongPixels
         << "; " << cacheLine(videoWidget->worker()) << "\n";
@@ -388,6 +406,7 @@ void benchPlayback(const QString &video, const QString &liveLinkFace, double sec
     w.video->installEventFilter(&counter);
     QElapsedTimer wall;
     wall.start();
+    const double cpu0 = processCpuSeconds();
     const double startTime = session.clock()->time();
     session.clock()->play();
     double worstGap = 0;
@@ -400,6 +419,7 @@ void benchPlayback(const QString &video, const QString &liveLinkFace, double sec
     }
     const double clockAdvance = session.clock()->time() - startTime;
     const double elapsed = msSince(wall) / 1000.0;
+    const double cpu = processCpuSeconds() - cpu0;
     session.clock()->pause();
     const int due = int(std::floor(clockAdvance * v.video->fps)) + 1;
     out << "playback " << v.video->width << "x" << v.video->height << " @ " << v.video->fps << " fps, Live Link Face track at "
@@ -408,7 +428,10 @@ void benchPlayback(const QString &video, const QString &liveLinkFace, double sec
         << " ticks/s); video frames due " << due << ", shown " << framesShown.size() << ", dropped "
         << std::max(0, due - int(framesShown.size())) << "; wrong number in pixels: " << wrongPixels << "; video panel paints "
         << painted << "; longest event-loop stall " << QString::number(worstGap, 'f', 1) << " ms; " << cacheLine(w.video->worker())
-        << "\n";
+        << "\n  CPU (all threads) " << QString::number(cpu, 'f', 2) << " s = " << QString::number(cpu / elapsed, 'f', 2)
+        << " of the 2 cores' 2.0 per second; " << QString::number(1000 * cpu / std::max<qsizetype>(1, framesShown.size()), 'f', 1)
+        << " ms per frame shown, so an idle machine could show " << QString::number(2000 / (1000 * cpu / std::max<qsizetype>(1, framesShown.size())), 'f', 0)
+        << " frames/s\n";
     out.flush();
 }
 
@@ -429,14 +452,17 @@ int main(int argc, char **argv)
     if (!wanted("scrub") && !wanted("playback"))
         return 0;
 
-    QTemporaryDir dir;
+    // --videos DIR keeps the generated videos there (writing 1080p H.264 takes minutes here).
+    QTemporaryDir temporary;
+    const int videosAt = int(args.indexOf(QStringLiteral("--videos")));
+    const QString videos = videosAt > 0 && videosAt + 1 < args.size() ? args[videosAt + 1] : temporary.path();
     const cv::Size hd(1920, 1080);
     const int stops = quick ? 6 : 20;
     for (Content content : {Content::Camera, Content::Noise}) {
         const QString label = content == Content::Camera ? QStringLiteral("camera-like H.264") : QStringLiteral("full-frame noise H.264");
         if (!wanted("scrub"))
             break;
-        const QString v = writeVideo(dir.path(), content, quick ? 150 : 300, 30.0, hd);
+        const QString v = writeVideo(videos, content, quick ? 150 : 300, 30.0, hd);
         if (v.isEmpty()) {
             out << "scrub: this FFmpeg cannot write H.264 (avc1)\n";
             break;
@@ -445,7 +471,7 @@ int main(int argc, char **argv)
             benchScrub(v, label, stops, warm);
     }
     if (wanted("playback")) {
-        const QString v60 = writeVideo(dir.path(), Content::Camera, quick ? 300 : 600, 60.0, hd);
+        const QString v60 = writeVideo(videos, Content::Camera, quick ? 300 : 600, 60.0, hd);
         const QString capture = QStringLiteral(AUBS_SOURCE_DIR "/tests/data/real/livelinkface/alex_rom_3.csv");
         if (!v60.isEmpty())
             benchPlayback(v60, capture, quick ? 4.0 : 8.0);

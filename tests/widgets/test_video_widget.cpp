@@ -4,6 +4,7 @@
 #include "video_fixture.h"
 #include "widgets/session/session.h"
 #include "widgets/video/video_widget.h"
+#include "widgets/video/video_worker.h"
 
 #include <QTemporaryDir>
 #include <QTest>
@@ -76,6 +77,66 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(widget.isSettled(), 5000);
         QCOMPARE(widget.shownFrame(), 180);
         QCOMPARE(test::frameNumber(toMat(widget.image())), 180);
+    }
+
+    // Between requests the worker fills its frame cache around the cursor; frames served from it
+    // are the exact frames (their numbers in pixels), forward and back, without decoding again.
+    void cachedFramesAreTheExactFrames()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("cached.mp4");
+        QVERIFY(test::writeNumberedVideo(path, "avc1", 120, 30.0, {320, 240}));
+        Session session;
+        session.addTrack(readRecordingTrack(path));
+        VideoWidget widget(session);
+        widget.resize(320, 240);
+        widget.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&widget));
+        session.clock()->setTime(40 / 30.0);
+        QTRY_VERIFY_WITH_TIMEOUT(widget.isSettled() && widget.worker()->cacheStats().complete, 20000);
+        const VideoWorker::CacheStats filled = widget.worker()->cacheStats();
+        QCOMPARE(filled.frames, 120);  // 120 frames of 320x240 fit the budget: the whole video
+        QVERIFY(filled.bytes <= filled.byteLimit);
+        for (int frame : {41, 47, 90, 119, 39, 3, 0, 64}) {
+            session.clock()->setTime(frame / 30.0);
+            QTRY_VERIFY_WITH_TIMEOUT(widget.isSettled(), 5000);
+            QCOMPARE(widget.shownFrame(), frame);
+            QCOMPARE(test::frameNumber(toMat(widget.image())), frame);
+        }
+        const VideoWorker::CacheStats after = widget.worker()->cacheStats();
+        QCOMPARE(after.misses, filled.misses);  // every one of them came from the cache
+        QCOMPARE(after.hits, filled.hits + 8);
+    }
+
+    // The cache holds no more than its budget and refills after a resize.
+    void cacheStaysWithinItsBudget()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("budget.mkv");
+        QVERIFY(test::writeNumberedVideo(path, "H264", 90, 30.0, {320, 240}));
+        // A budget of 20 frames of 320x240 (BGR) is what a real panel's budget is to 1080p.
+        VideoWorker worker(path, 20 * 320 * 240 * 3);
+        QList<int> shown;
+        connect(&worker, &VideoWorker::frameReady, this, [&](const QImage &image, int index) {
+            shown << index;
+            QCOMPARE(test::frameNumber(toMat(image)), index);
+        });
+        worker.start();
+        worker.request(45 / 30.0, {320, 240});
+        QTRY_VERIFY_WITH_TIMEOUT(worker.cacheStats().complete, 20000);
+        VideoWorker::CacheStats c = worker.cacheStats();
+        QVERIFY2(c.frames >= 18 && c.frames <= 20, qPrintable(QString::number(c.frames)));
+        QVERIFY(c.bytes <= c.byteLimit);
+        worker.request(47 / 30.0, {320, 240});  // two frames on: in the span kept ahead
+        QTRY_COMPARE_WITH_TIMEOUT(shown.size(), 2, 5000);
+        QCOMPARE(shown.last(), 47);
+        QCOMPARE(worker.cacheStats().misses, 1);
+        worker.request(80 / 30.0, {160, 120});  // far away and at another size: decoded, then refilled
+        QTRY_VERIFY_WITH_TIMEOUT(shown.size() == 3 && worker.cacheStats().complete, 20000);
+        QCOMPARE(shown.last(), 80);
+        c = worker.cacheStats();
+        QCOMPARE(c.misses, 2);
+        QVERIFY(c.bytes <= c.byteLimit);
     }
 
     void outsideTheVideoShowsNoFrame()

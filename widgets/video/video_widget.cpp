@@ -87,12 +87,14 @@ bool VideoWidget::isSettled() const
 
 void VideoWidget::requestFrame()
 {
-    if (!m_worker || wantedFrame() < 0) {
-        update();
-        return;
-    }
-    m_worker->request(videoTime(), size() * devicePixelRatioF());
-    update();  // the "outside the video" state may have changed
+    // Repaint only when what is painted changes: a new frame repaints when it arrives, and a
+    // repaint per clock tick (60 Hz) of an unchanged frame is GUI time playback needs elsewhere.
+    const bool outside = wantedFrame() < 0;
+    if (outside || outside != m_wasOutside)
+        update();  // the caption counts down to the start, or the frame reappears
+    m_wasOutside = outside;
+    if (m_worker && !outside)
+        m_worker->request(videoTime(), size() * devicePixelRatioF());
 }
 
 void VideoWidget::resizeEvent(QResizeEvent *)

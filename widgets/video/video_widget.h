@@ -46,6 +46,7 @@ private:
     int m_shownIndex = -1;
     double m_shownTimestamp = 0.0;
     QString m_error;
+    bool m_wasOutside = true;
 };
 
 }  // namespace aubs
