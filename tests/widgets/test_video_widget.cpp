@@ -8,6 +8,7 @@
 
 #include <QTemporaryDir>
 #include <QTest>
+#include <memory>
 
 using namespace aubs;
 
@@ -18,6 +19,24 @@ cv::Mat toMat(const QImage &image)
     const QImage rgb = image.convertToFormat(QImage::Format_BGR888);
     return cv::Mat(rgb.height(), rgb.width(), CV_8UC3, const_cast<uchar *>(rgb.bits()), size_t(rgb.bytesPerLine())).clone();
 }
+
+// A video panel (320x240) on a numbered test video at 30 fps.
+struct NumberedPanel {
+    QTemporaryDir dir;
+    Session session;
+    std::unique_ptr<VideoWidget> widget;
+    bool open(const QString &name, const char fourcc[4], int frames)
+    {
+        const QString path = dir.filePath(name);
+        if (!test::writeNumberedVideo(path, fourcc, frames, 30.0, {320, 240}))
+            return false;
+        session.addTrack(readRecordingTrack(path));
+        widget = std::make_unique<VideoWidget>(session);
+        widget->resize(320, 240);
+        widget->show();
+        return QTest::qWaitForWindowExposed(widget.get());
+    }
+};
 
 }  // namespace
 
@@ -62,15 +81,10 @@ private slots:
 
     void fastScrubEndsOnTheLastRequest()
     {
-        QTemporaryDir dir;
-        const QString path = dir.filePath("scrub.mp4");
-        QVERIFY(test::writeNumberedVideo(path, "mp4v", 300, 30.0, {320, 240}));
-        Session session;
-        session.addTrack(readRecordingTrack(path));
-        VideoWidget widget(session);
-        widget.resize(320, 240);
-        widget.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&widget));
+        NumberedPanel panel;
+        QVERIFY(panel.open("scrub.mp4", "mp4v", 300));
+        Session &session = panel.session;
+        VideoWidget &widget = *panel.widget;
         for (int i = 0; i < 200; ++i)
             session.clock()->setTime(9.9 * ((i * 37) % 200) / 200.0);
         session.clock()->setTime(6.0);
@@ -83,15 +97,10 @@ private slots:
     // are the exact frames (their numbers in pixels), forward and back, without decoding again.
     void cachedFramesAreTheExactFrames()
     {
-        QTemporaryDir dir;
-        const QString path = dir.filePath("cached.mp4");
-        QVERIFY(test::writeNumberedVideo(path, "avc1", 120, 30.0, {320, 240}));
-        Session session;
-        session.addTrack(readRecordingTrack(path));
-        VideoWidget widget(session);
-        widget.resize(320, 240);
-        widget.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&widget));
+        NumberedPanel panel;
+        QVERIFY(panel.open("cached.mp4", "avc1", 120));
+        Session &session = panel.session;
+        VideoWidget &widget = *panel.widget;
         session.clock()->setTime(40 / 30.0);
         QTRY_VERIFY_WITH_TIMEOUT(widget.isSettled() && widget.worker()->cacheStats().complete, 20000);
         const VideoWorker::CacheStats filled = widget.worker()->cacheStats();
@@ -114,8 +123,8 @@ private slots:
         QTemporaryDir dir;
         const QString path = dir.filePath("budget.mkv");
         QVERIFY(test::writeNumberedVideo(path, "H264", 90, 30.0, {320, 240}));
-        // A budget of 20 frames of 320x240 (BGR) is what a real panel's budget is to 1080p.
-        VideoWorker worker(path, 20 * 320 * 240 * 3);
+        // A budget that holds a part of the video, as a real one holds a part of a long take.
+        VideoWorker worker(path, 150 * 1024);
         QList<int> shown;
         connect(&worker, &VideoWorker::frameReady, this, [&](const QImage &image, int index) {
             shown << index;
@@ -125,7 +134,7 @@ private slots:
         worker.request(45 / 30.0, {320, 240});
         QTRY_VERIFY_WITH_TIMEOUT(worker.cacheStats().complete, 20000);
         VideoWorker::CacheStats c = worker.cacheStats();
-        QVERIFY2(c.frames >= 18 && c.frames <= 20, qPrintable(QString::number(c.frames)));
+        QVERIFY2(c.frames >= 5 && c.frames < 60, qPrintable(QString::number(c.frames)));
         QVERIFY(c.bytes <= c.byteLimit);
         worker.request(47 / 30.0, {320, 240});  // two frames on: in the span kept ahead
         QTRY_COMPARE_WITH_TIMEOUT(shown.size(), 2, 5000);

@@ -1,6 +1,7 @@
 #include "widgets/video/display_frame_cache.h"
 
 #include <algorithm>
+#include <opencv2/imgcodecs.hpp>
 
 namespace aubs {
 
@@ -14,31 +15,44 @@ void DisplayFrameCache::setDisplaySize(QSize size)
     m_bytes = 0;
 }
 
-const DisplayFrameCache::Frame *DisplayFrameCache::find(int index) const
+DisplayFrameCache::Frame DisplayFrameCache::find(int index) const
 {
     const auto it = m_frames.constFind(index);
-    return it == m_frames.constEnd() ? nullptr : &it.value();
+    if (it == m_frames.constEnd())
+        return {};
+    const cv::Mat bgr = cv::imdecode(it->jpeg, cv::IMREAD_COLOR);
+    if (bgr.empty())
+        return {};
+    return {QImage(bgr.data, bgr.cols, bgr.rows, int(bgr.step), QImage::Format_BGR888).copy(), it->index, it->timestamp};
 }
 
 int DisplayFrameCache::capacity() const
 {
-    return m_frameBytes > 0 ? int(std::max<qint64>(2, m_limit / m_frameBytes)) : 2;
+    if (m_frames.isEmpty())
+        return 2;
+    const qint64 mean = std::max<qint64>(1, m_bytes / m_frames.size());
+    return int(std::max<qint64>(2, m_limit / mean));
 }
 
-void DisplayFrameCache::insert(int index, Frame frame)
+void DisplayFrameCache::insert(const Frame &frame)
 {
-    const qint64 size = frame.image.sizeInBytes();
-    if (const auto old = m_frames.constFind(index); old != m_frames.constEnd())
-        m_bytes -= old->image.sizeInBytes();
-    m_frames.insert(index, std::move(frame));
-    m_bytes += size;
-    m_frameBytes = size;
+    const QImage bgr = frame.image.convertToFormat(QImage::Format_BGR888);
+    const cv::Mat wrapped(bgr.height(), bgr.width(), CV_8UC3, const_cast<uchar *>(bgr.constBits()), size_t(bgr.bytesPerLine()));
+    Stored stored;
+    stored.index = frame.index;
+    stored.timestamp = frame.timestamp;
+    if (!cv::imencode(".jpg", wrapped, stored.jpeg, {cv::IMWRITE_JPEG_QUALITY, 92}))
+        return;
+    if (const auto old = m_frames.constFind(frame.index); old != m_frames.constEnd())
+        m_bytes -= qint64(old->jpeg.size());
+    m_bytes += qint64(stored.jpeg.size());
+    m_frames.insert(frame.index, std::move(stored));
     while (m_bytes > m_limit && m_frames.size() > 1) {
         auto farthest = m_frames.begin();
         for (auto it = m_frames.begin(); it != m_frames.end(); ++it)
             if (distance(it.key()) > distance(farthest.key()))
                 farthest = it;
-        m_bytes -= farthest->image.sizeInBytes();
+        m_bytes -= qint64(farthest->jpeg.size());
         m_frames.erase(farthest);
     }
 }

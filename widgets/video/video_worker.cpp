@@ -87,15 +87,16 @@ void VideoWorker::run()
     DisplayFrameCache cache(m_cacheBytes);
     CacheStats stats;
     stats.byteLimit = m_cacheBytes;
-    const auto decodeIntoCache = [&](int index) -> const DisplayFrameCache::Frame * {
+    const auto decodeIntoCache = [&](int index) -> DisplayFrameCache::Frame {
         const DecodedFrame f = decoder->frame(index);
         if (!f.isValid() || f.index != index) {
             cache.markUndecodable(index);
             if (!f.isValid())
-                return nullptr;
+                return {};
         }
-        cache.insert(f.index, {displayImage(f.bgr, cache.displaySize()), f.index, f.timestamp});
-        return cache.find(f.index);
+        DisplayFrameCache::Frame frame{displayImage(f.bgr, cache.displaySize()), f.index, f.timestamp};
+        cache.insert(frame);
+        return frame;  // the decoder's own pixels: the cached copy is for the next time
     };
     int lastIndex = -1;
     bool started = false;  // the cache fills only around a frame that was asked for
@@ -135,15 +136,15 @@ void VideoWorker::run()
         }
         if (index == lastIndex)
             continue;  // already shown
-        const DisplayFrameCache::Frame *frame = cache.find(index);
-        if (frame)
+        DisplayFrameCache::Frame frame = cache.find(index);
+        if (!frame.image.isNull())
             ++stats.hits;
         else
             ++stats.misses, frame = decodeIntoCache(index);
-        if (!frame)
+        if (frame.image.isNull())
             continue;
         lastIndex = index;
-        emit frameReady(frame->image, frame->index, frame->timestamp, requestedAt);
+        emit frameReady(frame.image, frame.index, frame.timestamp, requestedAt);
     }
 }
 

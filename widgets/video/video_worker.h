@@ -23,7 +23,7 @@ namespace aubs {
 class VideoWorker : public QThread {
     Q_OBJECT
 public:
-    // 256 MB: about 8 s of a 1080p video shown at 800x450, 2 s at full size.
+    // 256 MB of JPEG-compressed display-size frames (display_frame_cache.h).
     static constexpr qint64 kDefaultCacheBytes = 256ll << 20;
 
     explicit VideoWorker(QString path, qint64 cacheBytes = kDefaultCacheBytes, QObject *parent = nullptr);
