@@ -136,7 +136,7 @@ private slots:
         session.setShownChannels({"jawOpen"});
         curves.setTimeRange(0.0, 10000 / 60.0);
         curves.plot()->replot();
-        const QImage image = curves.plot()->grab().toImage();
+        QImage image = curves.plot()->grab().toImage();
         QCPAxisRect *rect = curves.plot()->axisRect(0);
         QCPAxis *x = rect->axis(QCPAxis::atBottom), *y = rect->axis(QCPAxis::atLeft);
         QVERIFY(rect->width() < 500);  // about 20 samples per pixel column
@@ -158,6 +158,14 @@ private slots:
         QVERIFY(dark(60.0, 0.2));
         QVERIFY(!dark(7500 / 60.0, 0.2));  // the invalid samples
         QVERIFY(dark(8100 / 60.0, 0.2));
+
+        // Zoomed in (20 samples on the plot): samples are joined by real segments.
+        curves.setTimeRange(4990 / 60.0, 5010 / 60.0);
+        curves.plot()->replot();
+        image = curves.plot()->grab().toImage();
+        QVERIFY(dark(4999.5 / 60.0, 0.6));  // halfway up the segment to the spike
+        QVERIFY(!dark(4995 / 60.0, 0.6));
+        QVERIFY(dark(4995 / 60.0, 0.2));
     }
 
     void offsetsShiftTheCurves()

@@ -35,7 +35,8 @@ using Iterator = QCPGraphDataContainer::const_iterator;
 // Walks a graph's samples forward and interpolates it linearly at increasing keys.
 class Interpolator {
 public:
-    explicit Interpolator(const QCPGraphDataContainer &data) : m_it(data.constBegin()), m_end(data.constEnd()) {}
+    // Starts at the sample at or just before `fromKey` (a binary search, not a walk from the start).
+    Interpolator(const QCPGraphDataContainer &data, double fromKey) : m_it(data.findBegin(fromKey)), m_end(data.constEnd()) {}
     // NaN outside the data, in gaps and next to invalid samples.
     double at(double key)
     {
@@ -112,7 +113,8 @@ void ColumnGraph::drawLine(QCPPainter *painter) const
         const double sx = px(it->key);
         const int column = px.column(sx);
         const double edge = px.keyAt(column + 1);
-        double lo = it->value, hi = it->value, last = it->value;
+        const double first = it->value;
+        double lo = first, hi = first, last = first;
         for (++it; it != end && it->key < edge; ++it) {
             const double v = it->value;
             if (std::isnan(v))
@@ -124,12 +126,11 @@ void ColumnGraph::drawLine(QCPPainter *painter) const
         double top = py(hi), bottom = py(lo);
         if (top > bottom)
             std::swap(top, bottom);
-        const double firstY = py(lo == hi ? lo : hi);  // only used to start a join below
         if (havePrevious && column == previousColumn + 1) {
             top = std::min(top, previousY);  // the join to the column before
             bottom = std::max(bottom, previousY);
         } else if (havePrevious) {
-            joins.push_back(QLineF(previousX, previousY, sx, firstY));
+            joins.push_back(QLineF(previousX, previousY, sx, py(first)));  // zoomed in: a real segment
         }
         const int t = LinearMap::floorOf(top), b = LinearMap::floorOf(bottom);
         spans.push_back(QRect(column - half, t - half, w, b - t + w));
@@ -164,7 +165,7 @@ void ColumnGraph::drawBand(QCPPainter *painter) const
     const QCPGraphDataContainer &other = *m_bandOther->data();
     {
         // At this graph's samples, the other curve interpolated.
-        Interpolator otherAt(other);
+        Interpolator otherAt(other, range.lower);
         const Iterator end = mDataContainer->findEnd(range.upper, false);
         Iterator it = mDataContainer->findBegin(range.lower, false);
         while (it != end) {
@@ -186,7 +187,7 @@ void ColumnGraph::drawBand(QCPPainter *painter) const
     }
     {
         // At each column's centre, both interpolated: the band between samples when zoomed in.
-        Interpolator mine(*mDataContainer), theirs(other);
+        Interpolator mine(*mDataContainer, range.lower), theirs(other, range.lower);
         for (int c = 0; c < columns; ++c) {
             const double key = px.keyAt(first + c + 0.5);
             const double a = mine.at(key), b = theirs.at(key);
