@@ -1,15 +1,18 @@
 // aubs-studio: the application. Command line:
 //   aubs-studio [--demo] [--open PROJECT_OR_FILE...] [--seek SECONDS] [--size WxH]
-//               [--screenshot FILE.png] [--lang en|ja] [FILES...]
+//               [--screenshot FILE.png] [--lang en|ja] [--dataset FOLDER] [--raise PANEL...] [FILES...]
 // --screenshot renders the window as it would appear (after the video frames are decoded) and exits.
 #include "language.h"
 #include "main_window.h"
 #include "widgets/avatar/vtk_gl_widget.h"
+#include "widgets/dataset/dataset_panel.h"
 
 #include <QSurfaceFormat>
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
+#include <QEventLoop>
 #include <QRegularExpression>
 #include <QTextStream>
 
@@ -48,7 +51,12 @@ int main(int argc, char **argv)
     const QCommandLineOption channels(QStringLiteral("channels"),
                                       QStringLiteral("Comma-separated channels to plot, or \"all\" for the 52 blend shapes."),
                                       QStringLiteral("list"));
-    parser.addOptions({demo, open, seek, size, shot, lang, channels});
+    const QCommandLineOption dataset(QStringLiteral("dataset"),
+                                     QStringLiteral("Open a data set folder in the dataset panel (ground truth beside prediction folders)."),
+                                     QStringLiteral("folder"));
+    const QCommandLineOption raise(QStringLiteral("raise"), QStringLiteral("Bring a panel to the front of its tab group (repeatable)."),
+                                   QStringLiteral("panel"));
+    parser.addOptions({demo, open, seek, size, shot, lang, channels, dataset, raise});
     parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Projects or files to open."), QStringLiteral("[files...]"));
     parser.process(app);
 
@@ -98,6 +106,23 @@ int main(int argc, char **argv)
         if (!ok)
             return fail(QStringLiteral("--seek: expected seconds (got \"%1\")").arg(parser.value(seek)));
         window.session().clock()->setTime(t);
+    }
+
+    for (const QString &id : parser.values(raise)) {
+        QDockWidget *dock = window.dock(id);
+        if (!dock)
+            return fail(QStringLiteral("--raise: no panel \"%1\"").arg(id));
+        dock->raise();
+    }
+    if (parser.isSet(dataset)) {
+        auto *panel = window.findChild<aubs::DatasetPanel *>();
+        window.dock(QStringLiteral("dataset"))->raise();
+        panel->openFolder(parser.value(dataset));
+        if (screenshot && panel->isRunning()) {  // the figure shows the whole table
+            QEventLoop loop;
+            QObject::connect(panel, &aubs::DatasetPanel::finished, &loop, &QEventLoop::quit);
+            loop.exec();
+        }
     }
 
     if (screenshot) {

@@ -1,9 +1,11 @@
 #include "main_window.h"
 
 #include "widgets/annotation/annotation_panel.h"
+#include "widgets/dataset/dataset_panel.h"
 
 #include "autosave.h"
 #include "demo.h"
+#include "export_report_dialog.h"
 #include "language.h"
 #include "panels.h"
 
@@ -96,6 +98,14 @@ void MainWindow::createPanels()
     if (auto *timeline = findChild<TimelineWidget *>())
         for (auto *annotations : findChildren<AnnotationPanel *>())
             annotations->setTimeline(timeline->view());
+    // A recording double-clicked in the dataset panel replaces the one shown, as File > Open does.
+    for (auto *dataset : findChildren<DatasetPanel *>())
+        connect(dataset, &DatasetPanel::openRequested, this, [this](const Project &project) {
+            if (!confirmDiscard())
+                return;
+            m_session.replaceProject(project, QString());
+            m_autosave->discard();
+        });
     // A panel tabbed with another (lag and avatar with the curves) starts behind it.
     for (const PanelSpec &spec : panelSpecs())
         if (spec.tabifyWith && byId.contains(QLatin1String(spec.tabifyWith)))
@@ -124,6 +134,12 @@ void MainWindow::createActions()
     file->addSeparator();
     file->addAction(tr("&Save project"), QKeySequence::Save, this, &MainWindow::save);
     file->addAction(tr("Save project &as…"), QKeySequence::SaveAs, this, &MainWindow::saveAsDialog);
+    file->addSeparator();
+    file->addAction(tr("&Export report…"), this, [this] {
+        auto *dataset = findChild<DatasetPanel *>();
+        ExportReportDialog dialog(m_session, dataset ? dataset->metricsRequest() : std::nullopt, this);
+        dialog.exec();
+    });
     file->addSeparator();
     file->addAction(tr("&Close recording"), QKeySequence::Close, this, [this] {
         if (confirmDiscard()) {

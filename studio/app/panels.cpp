@@ -4,7 +4,9 @@
 #include "widgets/avatar/avatar_panel.h"
 #include "widgets/align/lag_panel.h"
 #include "widgets/curves/channel_list.h"
+#include "widgets/dataset/dataset_panel.h"
 #include "widgets/infer/model_panel.h"
+#include "widgets/metrics/metrics_panel.h"
 #include "widgets/curves/curves_widget.h"
 #include "widgets/timeline/timeline_widget.h"
 #include "widgets/video/video_widget.h"
@@ -26,6 +28,8 @@ const std::vector<PanelSpec> &panelSpecs()
         panel<ModelPanel>("model", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Model"), Qt::LeftDockWidgetArea, "channels"),
         panel<AvatarPanel>("avatar", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Avatar"), Qt::RightDockWidgetArea, "curves"),
         panel<LagPanel>("lag", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Lag"), Qt::RightDockWidgetArea, "curves"),
+        panel<MetricsPanel>("metrics", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Metrics"), Qt::LeftDockWidgetArea, "channels"),
+        panel<DatasetPanel>("dataset", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Dataset"), Qt::RightDockWidgetArea, "curves"),
     };
     return specs;
 }

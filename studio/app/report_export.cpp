@@ -1,0 +1,133 @@
+#include "report_export.h"
+
+#include "report_pdf.h"
+
+#include "core/io/file_error.h"
+#include "core/project/project.h"
+#include "widgets/session/session.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QPromise>
+#include <QtConcurrent/QtConcurrentRun>
+#include <cmath>
+
+namespace aubs::studio {
+
+namespace {
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("aubs::studio::ReportExport", text);
+}
+
+// Metrics take 90% of the bar, the report itself the rest.
+constexpr int kMetricsShare = 90;
+
+void run(QPromise<ReportExportOutcome> &promise, const ReportExport &what, int jobs,
+         const std::shared_ptr<std::atomic_bool> &cancel)
+{
+    ReportExportOutcome out;
+    promise.setProgressRange(0, 100);
+    try {
+        metrics::RunControl control;
+        control.jobs = jobs;
+        control.cancel = cancel.get();
+        control.progress = [&](int done, int total, const QString &) {
+            if (promise.isCanceled())
+                cancel->store(true);
+            promise.setProgressValue(total > 0 ? done * kMetricsShare / total : 0);
+        };
+        const metrics::MetricsRun run = metrics::runMetrics(what.request, control);
+        if (cancel->load() || promise.isCanceled()) {
+            out.cancelled = true;
+            promise.addResult(out);
+            return;
+        }
+        for (const metrics::FileFailure &f : run.result.failures)
+            out.problems << f.message;
+        const report::ReportContent content = report::buildMetricsReport(what.request, run, what.options);
+        // The same three outputs, in the same places, as `aubs report --out`.
+        const QByteArray bytes = report::toHtml(content.document).toUtf8();
+        QFile html(what.htmlPath);
+        if (!html.open(QIODevice::WriteOnly | QIODevice::Truncate) || html.write(bytes) != bytes.size())
+            throw FileError(what.htmlPath, tr("cannot write: %1").arg(html.errorString()));
+        html.close();
+        out.written << what.htmlPath;
+        const QFileInfo info(what.htmlPath);
+        const QString base = info.dir().filePath(info.completeBaseName());
+        report::writeReportData(base + QStringLiteral("-data"), run, what.options, content.provenance);
+        out.written << base + QStringLiteral("-data/");
+        promise.setProgressValue(95);
+        if (what.pdf) {
+            cli::writeReportPdf(content.document, base + QStringLiteral(".pdf"));
+            out.written << base + QStringLiteral(".pdf");
+        }
+        promise.setProgressValue(100);
+    } catch (const FileError &e) {
+        out.error = e.toString();
+    } catch (const std::exception &e) {
+        out.error = QString::fromUtf8(e.what());
+    }
+    promise.addResult(out);
+}
+
+}  // namespace
+
+std::optional<metrics::MetricsRequest> recordingRequest(const Session &session, metrics::CompareMode mode, QString *why)
+{
+    const Recording &rec = session.recording();
+    const RecordingTrack *gt = rec.firstOfRole(TrackRole::GroundTruth);
+    const std::vector<const RecordingTrack *> predictions = rec.ofRole(TrackRole::Prediction);
+    if (!gt || predictions.empty()) {
+        *why = tr("The recording needs a ground-truth track and at least one prediction track.");
+        return std::nullopt;
+    }
+    const auto fileOf = [why](const RecordingTrack &t) -> QString {
+        const QString path = trackPath(t);
+        if (path.isEmpty() || !QFileInfo(path).isFile())
+            *why = tr("The track \"%1\" has no file on disk (save it first): the report reads the files.").arg(t.name);
+        return QFileInfo(path).isFile() ? path : QString();
+    };
+    metrics::MetricsRequest r;
+    r.pairing.groundTruthPath = fileOf(*gt);
+    if (r.pairing.groundTruthPath.isEmpty())
+        return std::nullopt;
+    QStringList names;
+    for (const RecordingTrack *p : predictions) {
+        metrics::PredictionSource s{p->name, fileOf(*p), {}};
+        if (s.path.isEmpty())
+            return std::nullopt;
+        for (int i = 2; names.contains(s.name); ++i)
+            s.name = QStringLiteral("%1 (%2)").arg(p->name).arg(i);
+        names << s.name;
+        r.pairing.predictions.push_back(s);
+    }
+    r.options.align.mode = mode;
+    const double offset = predictions.front()->offsetSeconds - gt->offsetSeconds;
+    const bool shared = std::all_of(predictions.begin(), predictions.end(), [&](const RecordingTrack *p) {
+        return std::abs(p->offsetSeconds - gt->offsetSeconds - offset) < 1e-9;
+    });
+    if (mode == metrics::CompareMode::Time && shared)
+        r.options.align.predictionOffset = offset;
+    return r;
+}
+
+ReportExportJob ReportExportJob::start(ReportExport what, int jobs)
+{
+    ReportExportJob job;
+    job.m_cancel = std::make_shared<std::atomic_bool>(false);
+    job.m_future = QtConcurrent::run(run, std::move(what), jobs, job.m_cancel);
+    return job;
+}
+
+void ReportExportJob::cancel()
+{
+    if (m_cancel)
+        m_cancel->store(true);
+    m_future.cancel();
+}
+
+}  // namespace aubs::studio
