@@ -260,6 +260,7 @@ void DatasetPanel::start()
     m_cancel->setEnabled(true);
     m_status->setText(tr("Finding and pairing files…"));
     m_clock.start();
+    m_running = true;
     m_job = DatasetJob::start(std::move(request));
     m_watcher.setFuture(m_job.future());
 }
@@ -307,6 +308,7 @@ void DatasetPanel::takeBatch(const DatasetBatch &batch)
 void DatasetPanel::whenFinished()
 {
     m_lastLoadMs = m_clock.isValid() ? m_clock.elapsed() : -1;
+    m_running = false;
     m_cancel->setEnabled(false);
     const int total = m_pairing ? int(m_pairing->recordings.size()) : 0;
     if (m_progress->maximum() == 0)

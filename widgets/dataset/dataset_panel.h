@@ -51,7 +51,9 @@ public:
     void addPredictions(const QString &folder);
     void reload();
     void cancel();
-    bool isRunning() const { return m_watcher.isRunning(); }
+    // True from the start of a load until finished() (the worker may be done before its last
+    // results are delivered to the GUI thread).
+    bool isRunning() const { return m_running; }
     qint64 lastLoadMs() const { return m_lastLoadMs; }
 
     // The sources and comparison options of what is shown, as a metrics request (for reports);
@@ -106,6 +108,7 @@ private:
     QFutureWatcher<DatasetBatch> m_watcher;
     QElapsedTimer m_clock;
     qint64 m_lastLoadMs = -1;
+    bool m_running = false;
     std::optional<metrics::Pairing> m_pairing;
     QHash<QString, int> m_pairIndex;  // key -> index in m_pairing->recordings
     QHash<QString, QString> m_annotationFiles;

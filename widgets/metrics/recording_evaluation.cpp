@@ -52,7 +52,9 @@ std::optional<RecordingEvaluationInput> evaluationInput(const Session &session, 
                 selection.labels << restriction.label;
             const std::vector<annotation::LabelSelection> none, one{selection};
             in.windows = annotation::evaluationWindows(set, restriction.exclude ? none : one, restriction.exclude ? one : none,
-                                                       rec.startTime(), rec.endTime());
+                                                       rec.startTime(),
+                                                       // the span's last frame lasts one period: keep it inside
+                                                       rec.endTime() + annotation::samplePeriod(*gt->track));
         } catch (const std::invalid_argument &e) {
             *why = QString::fromUtf8(e.what());
             return std::nullopt;
