@@ -2470,6 +2470,10 @@
         <source>Save the changes to this recording first?</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;Export report…</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>aubs::studio::Panels</name>
@@ -2487,6 +2491,509 @@
     </message>
     <message>
         <source>Timeline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Metrics</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dataset</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::DatasetModel</name>
+    <message>
+        <source>Participant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Volume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::DatasetPanel</name>
+    <message>
+        <source>All participants</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All volumes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All scripts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open folder…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A folder holding the ground-truth folder and prediction folders (files named _pred_&lt;key&gt;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground truth…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add predictions…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paper mode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time mode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paper: frames by index, truncated to the shorter file. Time: predictions interpolated at the ground truth's times.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Filter by key or prediction…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Double-click a recording to open it in the studio.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Problem</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recordings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Per label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Problems</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scored %1 of %2 recordings…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the ground-truth folder.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a prediction folder.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Finding and pairing files…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground truth without prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: predictions without ground truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Names the key pattern does not match</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keys found twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not be read</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n file(s) could not be read</source>
+        <translation>
+            <numerusform>, %n file could not be read</numerusform>
+            <numerusform>, %n files could not be read</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cancelled: %1 of %2 recordings scored%3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n recording(s) paired, scored in %1 s%2.</source>
+        <translation>
+            <numerusform>%n recording paired, scored in %1 s%2.</numerusform>
+            <numerusform>%n recordings paired, scored in %1 s%2.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Nothing loaded: see Problems.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Problems (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, mean of %n shown recording(s): %2</source>
+        <translation>
+            <numerusform>%1, mean of %n shown recording: %2</numerusform>
+            <numerusform>%1, mean of %n shown recordings: %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No data set: open a folder, or choose the ground truth and prediction folders.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Folder: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground truth: %1
+Predictions: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ground truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not be opened</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a data set folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground-truth folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prediction folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::DatasetSources</name>
+    <message>
+        <source>no such folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected one ground-truth folder and prediction folders (files named _pred_&lt;key&gt;) beside it; found %1 ground-truth and %2 prediction folders. Choose the folders one by one instead.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::LabelMetricsModel</name>
+    <message>
+        <source>Prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tier</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recordings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::MetricHeader</name>
+    <message>
+        <source>RMSE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cosine</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Precision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recall</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::MetricsPanel</name>
+    <message>
+        <source>Paper: frames by index</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time: on the clock, offsets applied</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paper mode pairs frames by index and truncates to the shorter track, as the paper's code; time mode interpolates each prediction at the ground truth's times.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>only inside</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>everywhere except</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Score only where a tier (or one of its labels) holds, or everywhere except there.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mode:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Annotations:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The paper's recording-level metrics over all frames and shapes pooled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scored outside %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scored inside %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(none: the whole recording)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::RecordingEvaluation</name>
+    <message>
+        <source>No ground-truth track: add one (or set a track's role to ground truth).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No prediction track to compare with the ground truth.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The annotation selection leaves no time to score.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::ShapeMetricsModel</name>
+    <message>
+        <source>Blend shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pearson r</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::studio::ExportReportDialog</name>
+    <message>
+        <source>The current recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The data set of the dataset panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Also write the PDF</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a data set in the dataset panel first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paper: frames by index</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time: predictions interpolated at ground-truth times</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shapes whose curves the report plots; none checked: the four the ground truth moves most.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output (HTML):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Title:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Report on:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mode:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shapes to plot:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose where to write the report.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(File &gt; Export report)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Computing the metrics and writing the report…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelled: nothing was written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The report could not be written: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrote %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) could not be read (listed in the report).</source>
+        <translation>
+            <numerusform>%n file could not be read (listed in the report).</numerusform>
+            <numerusform>%n files could not be read (listed in the report).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>HTML report (*.html)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::studio::ReportExport</name>
+    <message>
+        <source>cannot write: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recording needs a ground-truth track and at least one prediction track.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The track "%1" has no file on disk (save it first): the report reads the files.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2458,6 +2458,10 @@
         <source>Save the changes to this recording first?</source>
         <translation>先にこの録画への変更を保存しますか？</translation>
     </message>
+    <message>
+        <source>&amp;Export report…</source>
+        <translation>レポートの書き出し(&amp;E)…</translation>
+    </message>
 </context>
 <context>
     <name>aubs::studio::Panels</name>
@@ -2476,6 +2480,498 @@
     <message>
         <source>Timeline</source>
         <translation>タイムライン</translation>
+    </message>
+    <message>
+        <source>Metrics</source>
+        <translation>指標</translation>
+    </message>
+    <message>
+        <source>Dataset</source>
+        <translation>データセット</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::DatasetModel</name>
+    <message>
+        <source>Participant</source>
+        <translation>参加者</translation>
+    </message>
+    <message>
+        <source>Volume</source>
+        <translation>音量</translation>
+    </message>
+    <message>
+        <source>Script</source>
+        <translation>スクリプト</translation>
+    </message>
+    <message>
+        <source>Prediction</source>
+        <translation>予測</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>フレーム</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::DatasetPanel</name>
+    <message>
+        <source>All participants</source>
+        <translation>すべての参加者</translation>
+    </message>
+    <message>
+        <source>All volumes</source>
+        <translation>すべての音量</translation>
+    </message>
+    <message>
+        <source>All scripts</source>
+        <translation>すべてのスクリプト</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
+    </message>
+    <message>
+        <source>Open folder…</source>
+        <translation>フォルダーを開く…</translation>
+    </message>
+    <message>
+        <source>A folder holding the ground-truth folder and prediction folders (files named _pred_&lt;key&gt;)</source>
+        <translation>正解データのフォルダーと予測のフォルダー（ファイル名 _pred_&lt;key&gt;）を含むフォルダー</translation>
+    </message>
+    <message>
+        <source>Ground truth…</source>
+        <translation>正解データ…</translation>
+    </message>
+    <message>
+        <source>Add predictions…</source>
+        <translation>予測を追加…</translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation>再読み込み</translation>
+    </message>
+    <message>
+        <source>Paper mode</source>
+        <translation>論文モード</translation>
+    </message>
+    <message>
+        <source>Time mode</source>
+        <translation>時間モード</translation>
+    </message>
+    <message>
+        <source>Paper: frames by index, truncated to the shorter file. Time: predictions interpolated at the ground truth's times.</source>
+        <translation>論文: フレームを番号で対応付け、短い方のファイルに合わせて切り詰めます。時間: 予測を正解データの時刻で補間します。</translation>
+    </message>
+    <message>
+        <source>Filter by key or prediction…</source>
+        <translation>キーまたは予測で絞り込み…</translation>
+    </message>
+    <message>
+        <source>Double-click a recording to open it in the studio.</source>
+        <translation>収録をダブルクリックするとスタジオで開きます。</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>ファイル</translation>
+    </message>
+    <message>
+        <source>Problem</source>
+        <translation>問題</translation>
+    </message>
+    <message>
+        <source>Recordings</source>
+        <translation>収録</translation>
+    </message>
+    <message>
+        <source>Per label</source>
+        <translation>ラベル別</translation>
+    </message>
+    <message>
+        <source>Problems</source>
+        <translation>問題</translation>
+    </message>
+    <message>
+        <source>Scored %1 of %2 recordings…</source>
+        <translation>%2 件中 %1 件の収録を評価しました…</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>キャンセルしています…</translation>
+    </message>
+    <message>
+        <source>Choose the ground-truth folder.</source>
+        <translation>正解データのフォルダーを選んでください。</translation>
+    </message>
+    <message>
+        <source>Add a prediction folder.</source>
+        <translation>予測のフォルダーを追加してください。</translation>
+    </message>
+    <message>
+        <source>Finding and pairing files…</source>
+        <translation>ファイルを探して対応付けています…</translation>
+    </message>
+    <message>
+        <source>Could not open</source>
+        <translation>開けませんでした</translation>
+    </message>
+    <message>
+        <source>Ground truth without prediction</source>
+        <translation>予測のない正解データ</translation>
+    </message>
+    <message>
+        <source>%1: predictions without ground truth</source>
+        <translation>%1: 正解データのない予測</translation>
+    </message>
+    <message>
+        <source>Names the key pattern does not match</source>
+        <translation>キーのパターンに一致しない名前</translation>
+    </message>
+    <message>
+        <source>Keys found twice</source>
+        <translation>重複したキー</translation>
+    </message>
+    <message>
+        <source>Could not be read</source>
+        <translation>読み込めなかったファイル</translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n file(s) could not be read</source>
+        <translation><numerusform>、%n 個のファイルを読み込めませんでした</numerusform></translation>
+    </message>
+    <message>
+        <source>Cancelled: %1 of %2 recordings scored%3.</source>
+        <translation>キャンセルしました: %2 件中 %1 件の収録を評価済み%3。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n recording(s) paired, scored in %1 s%2.</source>
+        <translation><numerusform>%n 件の収録を対応付け、%1 秒で評価しました%2。</numerusform></translation>
+    </message>
+    <message>
+        <source>Nothing loaded: see Problems.</source>
+        <translation>何も読み込まれませんでした: 「問題」を見てください。</translation>
+    </message>
+    <message>
+        <source>Problems (%1)</source>
+        <translation>問題 (%1)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, mean of %n shown recording(s): %2</source>
+        <translation><numerusform>%1、表示中の %n 件の収録の平均: %2</numerusform></translation>
+    </message>
+    <message>
+        <source>No data set: open a folder, or choose the ground truth and prediction folders.</source>
+        <translation>データセットがありません: フォルダーを開くか、正解データと予測のフォルダーを選んでください。</translation>
+    </message>
+    <message>
+        <source>Folder: %1</source>
+        <translation>フォルダー: %1</translation>
+    </message>
+    <message>
+        <source>Ground truth: %1
+Predictions: %2</source>
+        <translation>正解データ: %1
+予測: %2</translation>
+    </message>
+    <message>
+        <source>none yet</source>
+        <translation>まだありません</translation>
+    </message>
+    <message>
+        <source>ground truth</source>
+        <translation>正解データ</translation>
+    </message>
+    <message>
+        <source>Could not be opened</source>
+        <translation>開けなかった収録</translation>
+    </message>
+    <message>
+        <source>Open a data set folder</source>
+        <translation>データセットのフォルダーを開く</translation>
+    </message>
+    <message>
+        <source>Ground-truth folder</source>
+        <translation>正解データのフォルダー</translation>
+    </message>
+    <message>
+        <source>Prediction folder</source>
+        <translation>予測のフォルダー</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::DatasetSources</name>
+    <message>
+        <source>no such folder</source>
+        <translation>フォルダーがありません</translation>
+    </message>
+    <message>
+        <source>expected one ground-truth folder and prediction folders (files named _pred_&lt;key&gt;) beside it; found %1 ground-truth and %2 prediction folders. Choose the folders one by one instead.</source>
+        <translation>正解データのフォルダー 1 つと、その横に予測のフォルダー（ファイル名 _pred_&lt;key&gt;）が必要です。正解データのフォルダーが %1 個、予測のフォルダーが %2 個見つかりました。フォルダーを 1 つずつ選んでください。</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::LabelMetricsModel</name>
+    <message>
+        <source>Prediction</source>
+        <translation>予測</translation>
+    </message>
+    <message>
+        <source>Tier</source>
+        <translation>階層</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>ラベル</translation>
+    </message>
+    <message>
+        <source>Recordings</source>
+        <translation>収録</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>フレーム</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::MetricHeader</name>
+    <message>
+        <source>RMSE</source>
+        <translation>RMSE</translation>
+    </message>
+    <message>
+        <source>MAE</source>
+        <translation>MAE</translation>
+    </message>
+    <message>
+        <source>R²</source>
+        <translation>R²</translation>
+    </message>
+    <message>
+        <source>Cosine</source>
+        <translation>コサイン</translation>
+    </message>
+    <message>
+        <source>Precision</source>
+        <translation>適合率</translation>
+    </message>
+    <message>
+        <source>Recall</source>
+        <translation>再現率</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::MetricsPanel</name>
+    <message>
+        <source>Paper: frames by index</source>
+        <translation>論文: フレーム番号で対応付け</translation>
+    </message>
+    <message>
+        <source>Time: on the clock, offsets applied</source>
+        <translation>時間: 時計上で、オフセットを適用</translation>
+    </message>
+    <message>
+        <source>Paper mode pairs frames by index and truncates to the shorter track, as the paper's code; time mode interpolates each prediction at the ground truth's times.</source>
+        <translation>論文モードは論文のコードと同じくフレームを番号で対応付け、短い方のトラックに合わせて切り詰めます。時間モードは各予測を正解データの時刻で補間します。</translation>
+    </message>
+    <message>
+        <source>only inside</source>
+        <translation>内側のみ</translation>
+    </message>
+    <message>
+        <source>everywhere except</source>
+        <translation>以外のすべて</translation>
+    </message>
+    <message>
+        <source>Score only where a tier (or one of its labels) holds, or everywhere except there.</source>
+        <translation>階層（またはそのラベル）の区間だけ、またはそれ以外のすべてで評価します。</translation>
+    </message>
+    <message>
+        <source>Mode:</source>
+        <translation>モード:</translation>
+    </message>
+    <message>
+        <source>Annotations:</source>
+        <translation>アノテーション:</translation>
+    </message>
+    <message>
+        <source>Prediction</source>
+        <translation>予測</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>フレーム</translation>
+    </message>
+    <message>
+        <source>The paper's recording-level metrics over all frames and shapes pooled.</source>
+        <translation>全フレーム・全シェイプをまとめた論文の収録単位の指標。</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>計算しています…</translation>
+    </message>
+    <message>
+        <source>Scored outside %1.</source>
+        <translation>%1 の外側で評価しました。</translation>
+    </message>
+    <message>
+        <source>Scored inside %1.</source>
+        <translation>%1 の内側で評価しました。</translation>
+    </message>
+    <message>
+        <source>(none: the whole recording)</source>
+        <translation>（なし: 収録全体）</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::RecordingEvaluation</name>
+    <message>
+        <source>No ground-truth track: add one (or set a track's role to ground truth).</source>
+        <translation>正解データのトラックがありません: 追加するか、トラックの役割を正解データにしてください。</translation>
+    </message>
+    <message>
+        <source>No prediction track to compare with the ground truth.</source>
+        <translation>正解データと比べる予測のトラックがありません。</translation>
+    </message>
+    <message>
+        <source>The annotation selection leaves no time to score.</source>
+        <translation>選んだアノテーションでは評価する時間が残りません。</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::ShapeMetricsModel</name>
+    <message>
+        <source>Blend shape</source>
+        <translation>ブレンドシェイプ</translation>
+    </message>
+    <message>
+        <source>Prediction</source>
+        <translation>予測</translation>
+    </message>
+    <message>
+        <source>Pearson r</source>
+        <translation>ピアソン r</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::studio::ExportReportDialog</name>
+    <message>
+        <source>The current recording</source>
+        <translation>現在の収録</translation>
+    </message>
+    <message>
+        <source>The data set of the dataset panel</source>
+        <translation>データセットパネルのデータセット</translation>
+    </message>
+    <message>
+        <source>Also write the PDF</source>
+        <translation>PDF も書き出す</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>書き出し</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
+    </message>
+    <message>
+        <source>Open report</source>
+        <translation>レポートを開く</translation>
+    </message>
+    <message>
+        <source>Export report</source>
+        <translation>レポートの書き出し</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>参照…</translation>
+    </message>
+    <message>
+        <source>Open a data set in the dataset panel first.</source>
+        <translation>先にデータセットパネルでデータセットを開いてください。</translation>
+    </message>
+    <message>
+        <source>Paper: frames by index</source>
+        <translation>論文: フレーム番号で対応付け</translation>
+    </message>
+    <message>
+        <source>Time: predictions interpolated at ground-truth times</source>
+        <translation>時間: 予測を正解データの時刻で補間</translation>
+    </message>
+    <message>
+        <source>Shapes whose curves the report plots; none checked: the four the ground truth moves most.</source>
+        <translation>レポートにカーブを描くシェイプ。何も選ばなければ正解データで最もよく動く 4 つ。</translation>
+    </message>
+    <message>
+        <source>Output (HTML):</source>
+        <translation>出力 (HTML):</translation>
+    </message>
+    <message>
+        <source>Title:</source>
+        <translation>タイトル:</translation>
+    </message>
+    <message>
+        <source>Report on:</source>
+        <translation>対象:</translation>
+    </message>
+    <message>
+        <source>Mode:</source>
+        <translation>モード:</translation>
+    </message>
+    <message>
+        <source>Shapes to plot:</source>
+        <translation>描くシェイプ:</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>キャンセルしています…</translation>
+    </message>
+    <message>
+        <source>Choose where to write the report.</source>
+        <translation>レポートの書き出し先を選んでください。</translation>
+    </message>
+    <message>
+        <source>(File &gt; Export report)</source>
+        <translation>（ファイル &gt; レポートの書き出し）</translation>
+    </message>
+    <message>
+        <source>Computing the metrics and writing the report…</source>
+        <translation>指標を計算してレポートを書いています…</translation>
+    </message>
+    <message>
+        <source>Cancelled: nothing was written.</source>
+        <translation>キャンセルしました: 何も書き出していません。</translation>
+    </message>
+    <message>
+        <source>The report could not be written: %1</source>
+        <translation>レポートを書き出せませんでした: %1</translation>
+    </message>
+    <message>
+        <source>Wrote %1.</source>
+        <translation>%1 を書き出しました。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) could not be read (listed in the report).</source>
+        <translation><numerusform>%n 個のファイルを読み込めませんでした（レポートに記載）。</numerusform></translation>
+    </message>
+    <message>
+        <source>HTML report (*.html)</source>
+        <translation>HTML レポート (*.html)</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::studio::ReportExport</name>
+    <message>
+        <source>cannot write: %1</source>
+        <translation>書き込めません: %1</translation>
+    </message>
+    <message>
+        <source>The recording needs a ground-truth track and at least one prediction track.</source>
+        <translation>収録には正解データのトラックと少なくとも 1 つの予測のトラックが必要です。</translation>
+    </message>
+    <message>
+        <source>The track "%1" has no file on disk (save it first): the report reads the files.</source>
+        <translation>トラック「%1」にはディスク上のファイルがありません（先に保存してください）: レポートはファイルを読みます。</translation>
     </message>
 </context>
 </TS>

@@ -18,10 +18,9 @@ namespace aubs::studio {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::studio::ReportExport", text);
-}
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::studio::ReportExport)
+};
 
 // Metrics take 90% of the bar, the report itself the rest.
 constexpr int kMetricsShare = 90;
@@ -53,7 +52,7 @@ void run(QPromise<ReportExportOutcome> &promise, const ReportExport &what, int j
         const QByteArray bytes = report::toHtml(content.document).toUtf8();
         QFile html(what.htmlPath);
         if (!html.open(QIODevice::WriteOnly | QIODevice::Truncate) || html.write(bytes) != bytes.size())
-            throw FileError(what.htmlPath, tr("cannot write: %1").arg(html.errorString()));
+            throw FileError(what.htmlPath, Text::tr("cannot write: %1").arg(html.errorString()));
         html.close();
         out.written << what.htmlPath;
         const QFileInfo info(what.htmlPath);
@@ -82,13 +81,13 @@ std::optional<metrics::MetricsRequest> recordingRequest(const Session &session, 
     const RecordingTrack *gt = rec.firstOfRole(TrackRole::GroundTruth);
     const std::vector<const RecordingTrack *> predictions = rec.ofRole(TrackRole::Prediction);
     if (!gt || predictions.empty()) {
-        *why = tr("The recording needs a ground-truth track and at least one prediction track.");
+        *why = Text::tr("The recording needs a ground-truth track and at least one prediction track.");
         return std::nullopt;
     }
     const auto fileOf = [why](const RecordingTrack &t) -> QString {
         const QString path = trackPath(t);
         if (path.isEmpty() || !QFileInfo(path).isFile())
-            *why = tr("The track \"%1\" has no file on disk (save it first): the report reads the files.").arg(t.name);
+            *why = Text::tr("The track \"%1\" has no file on disk (save it first): the report reads the files.").arg(t.name);
         return QFileInfo(path).isFile() ? path : QString();
     };
     metrics::MetricsRequest r;

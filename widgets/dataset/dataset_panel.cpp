@@ -294,8 +294,13 @@ void DatasetPanel::takeBatch(const DatasetBatch &batch)
         addProblems(tr("Could not be read"), lines);
     }
     if (!batch.recordings.empty()) {
+        const bool first = m_model->rowCount() == 0;
         noteValues(batch.recordings);
         m_model->append(batch.recordings);
+        // Size the columns to the first chunk once (keys can be long UUIDs); measuring thousands
+        // of rows on every batch would stall the GUI.
+        if (first)
+            m_view->resizeColumnsToContents();
     }
     if (!batch.labels.empty()) {
         m_labels.insert(m_labels.end(), batch.labels.begin(), batch.labels.end());

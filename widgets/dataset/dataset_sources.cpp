@@ -10,10 +10,9 @@ namespace aubs {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::DatasetSources", text);
-}
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::DatasetSources)
+};
 
 bool isPredictionName(const QString &path)
 {
@@ -35,7 +34,7 @@ DatasetSources sourcesInFolder(const QString &folder)
 {
     const QDir dir(folder);
     if (!dir.exists())
-        throw FileError(folder, tr("no such folder"));
+        throw FileError(folder, Text::tr("no such folder"));
     DatasetSources out;
     QStringList groundTruth, names;
     for (const QString &sub : dir.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name)) {
@@ -52,7 +51,7 @@ DatasetSources sourcesInFolder(const QString &folder)
         }
     }
     if (groundTruth.size() != 1 || out.predictions.empty())
-        throw FileError(folder, tr("expected one ground-truth folder and prediction folders (files named _pred_<key>) "
+        throw FileError(folder, Text::tr("expected one ground-truth folder and prediction folders (files named _pred_<key>) "
                                    "beside it; found %1 ground-truth and %2 prediction folders. Choose the folders "
                                    "one by one instead.")
                                     .arg(groundTruth.size())

@@ -23,14 +23,13 @@ QVariant metricCell(double value, int role)
 
 QString metricHeader(metrics::Metric metric)
 {
-    const char *context = "aubs::MetricHeader";
     switch (metric) {
-    case metrics::Metric::Rmse: return QCoreApplication::translate(context, "RMSE");
-    case metrics::Metric::Mae: return QCoreApplication::translate(context, "MAE");
-    case metrics::Metric::R2: return QCoreApplication::translate(context, "R²");
-    case metrics::Metric::Cosine: return QCoreApplication::translate(context, "Cosine");
-    case metrics::Metric::Precision: return QCoreApplication::translate(context, "Precision");
-    case metrics::Metric::Recall: return QCoreApplication::translate(context, "Recall");
+    case metrics::Metric::Rmse: return QCoreApplication::translate("aubs::MetricHeader", "RMSE");
+    case metrics::Metric::Mae: return QCoreApplication::translate("aubs::MetricHeader", "MAE");
+    case metrics::Metric::R2: return QCoreApplication::translate("aubs::MetricHeader", "R²");
+    case metrics::Metric::Cosine: return QCoreApplication::translate("aubs::MetricHeader", "Cosine");
+    case metrics::Metric::Precision: return QCoreApplication::translate("aubs::MetricHeader", "Precision");
+    case metrics::Metric::Recall: return QCoreApplication::translate("aubs::MetricHeader", "Recall");
     }
     return {};
 }

@@ -53,7 +53,7 @@ MetricsPanel::MetricsPanel(Session &session, QWidget *parent)
     m_summary->setSelectionMode(QAbstractItemView::NoSelection);
     m_summary->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_summary->horizontalHeader()->setStretchLastSection(true);
-    m_summary->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    m_summary->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     m_summary->setToolTip(tr("The paper's recording-level metrics over all frames and shapes pooled."));
 
     m_proxy->setSourceModel(m_model);
@@ -184,6 +184,11 @@ void MetricsPanel::showEvaluation(const RecordingEvaluation &evaluation)
             m_summary->setItem(r, c, item);
         }
     }
+    // As tall as its rows: the space below belongs to the per-shape table.
+    int height = m_summary->horizontalHeader()->height() + 2 * m_summary->frameWidth();
+    for (int r = 0; r < m_summary->rowCount(); ++r)
+        height += m_summary->rowHeight(r);
+    m_summary->setFixedHeight(height);
     QStringList lines = evaluation.problems;
     const AnnotationRestriction rs = restriction();
     if (!rs.tier.isEmpty() && !evaluation.results.empty())

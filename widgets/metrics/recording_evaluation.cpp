@@ -11,10 +11,9 @@ namespace aubs {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::RecordingEvaluation", text);
-}
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::RecordingEvaluation)
+};
 
 RecordingEvaluationInput::Source source(const RecordingTrack &t)
 {
@@ -29,7 +28,7 @@ std::optional<RecordingEvaluationInput> evaluationInput(const Session &session, 
     const Recording &rec = session.recording();
     const RecordingTrack *gt = rec.firstOfRole(TrackRole::GroundTruth);
     if (!gt || !gt->track) {
-        *why = tr("No ground-truth track: add one (or set a track's role to ground truth).");
+        *why = Text::tr("No ground-truth track: add one (or set a track's role to ground truth).");
         return std::nullopt;
     }
     RecordingEvaluationInput in;
@@ -38,7 +37,7 @@ std::optional<RecordingEvaluationInput> evaluationInput(const Session &session, 
         if (p->track)
             in.predictions.push_back(source(*p));
     if (in.predictions.empty()) {
-        *why = tr("No prediction track to compare with the ground truth.");
+        *why = Text::tr("No prediction track to compare with the ground truth.");
         return std::nullopt;
     }
     in.options = options;
@@ -78,7 +77,7 @@ RecordingEvaluation evaluateRecording(const RecordingEvaluationInput &in)
         options.align.intervals = annotation::toMetricsIntervals(shifted);
         // To core/metrics no interval means "everything": say that nothing is left instead.
         if (options.align.intervals.empty()) {
-            out.problems << tr("The annotation selection leaves no time to score.");
+            out.problems << Text::tr("The annotation selection leaves no time to score.");
             return out;
         }
     }
