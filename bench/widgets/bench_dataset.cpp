@@ -26,6 +26,8 @@
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
+#include <sys/resource.h>
 
 using namespace aubs;
 
@@ -40,7 +42,23 @@ struct Figures {
     double p99StallMs = 0;
     int stallsOver50 = 0;
     int rows = 0;
+    double guiCpuMs = 0;       // CPU time the GUI thread itself used meanwhile
+    double processCpuMs = 0;   // all threads: on a loaded machine, CPU / workers is the idle wall time
 };
+
+double processCpuMs()
+{
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
+}
+
+double threadCpuMs()
+{
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+}
 
 Figures measure(DatasetPanel &panel, const QString &folder)
 {
@@ -60,6 +78,7 @@ Figures measure(DatasetPanel &panel, const QString &folder)
     });
     QEventLoop loop;
     QObject::connect(&panel, &DatasetPanel::finished, &loop, &QEventLoop::quit);
+    const double cpu0 = threadCpuMs(), process0 = processCpuMs();
     clock.start();
     sinceBeat.start();
     beat.start();
@@ -69,6 +88,8 @@ Figures measure(DatasetPanel &panel, const QString &folder)
     if (panel.isRunning())
         loop.exec();
     f.totalMs = clock.elapsed();
+    f.guiCpuMs = threadCpuMs() - cpu0;
+    f.processCpuMs = processCpuMs() - process0;
     beat.stop();
     QObject::disconnect(rows);
     std::sort(gaps.begin(), gaps.end());
@@ -81,8 +102,10 @@ Figures measure(DatasetPanel &panel, const QString &folder)
 
 void print(const char *what, const Figures &f)
 {
-    std::printf("  %-10s %5d rows  total %6lld ms  first rows after %5lld ms  longest stall %6.1f ms  p99 %5.1f ms  stalls > 50 ms: %d\n",
-                what, f.rows, qlonglong(f.totalMs), qlonglong(f.firstRowsMs), f.maxStallMs, f.p99StallMs, f.stallsOver50);
+    std::printf("  %-10s %5d rows  total %6lld ms  first rows after %5lld ms  longest stall %6.1f ms  p99 %5.1f ms  "
+                "stalls > 50 ms: %d  CPU: GUI thread %.0f ms, all threads %.0f ms\n",
+                what, f.rows, qlonglong(f.totalMs), qlonglong(f.firstRowsMs), f.maxStallMs, f.p99StallMs, f.stallsOver50, f.guiCpuMs,
+                f.processCpuMs);
 }
 
 qint64 generate(const QString &dir, int pairs)
@@ -120,7 +143,9 @@ int main(int argc, char **argv)
     parser.addOption({QStringLiteral("dir"), QStringLiteral("Write (or reuse) the files here."), QStringLiteral("DIR")});
     parser.addOption({QStringLiteral("runs"), QStringLiteral("Loads to time."), QStringLiteral("N"), QStringLiteral("3")});
     parser.addOption({QStringLiteral("paper"), QStringLiteral("Also time this folder (the paper's files)."), QStringLiteral("DIR")});
+    parser.addOption({QStringLiteral("jobs"), QStringLiteral("Worker threads of the panel (default: one per core)."), QStringLiteral("N"), QStringLiteral("0")});
     parser.process(app);
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured
     const int pairs = parser.value(QStringLiteral("pairs")).toInt();
     QTemporaryDir tmp;
     const QString dir = parser.isSet(QStringLiteral("dir")) ? parser.value(QStringLiteral("dir")) : tmp.path();
@@ -133,11 +158,12 @@ int main(int argc, char **argv)
 
     Session session;
     DatasetPanel panel(session);
+    panel.setJobs(parser.value(QStringLiteral("jobs")).toInt());
     panel.resize(1400, 900);
     panel.show();
     app.processEvents();
     std::printf("bench_dataset: dataset panel, %d worker threads, %d ms heartbeat on the GUI thread\n",
-                QThread::idealThreadCount(), kBeatMs);
+                panel.jobs(), kBeatMs);
     for (int run = 0; run < parser.value(QStringLiteral("runs")).toInt(); ++run)
         print("generated", measure(panel, dir));
     if (parser.isSet(QStringLiteral("paper")))

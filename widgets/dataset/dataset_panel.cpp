@@ -19,8 +19,10 @@
 #include <QPushButton>
 #include <QTabWidget>
 #include <QTableView>
+#include <QThread>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <map>
 
 namespace aubs {
@@ -48,20 +50,23 @@ QComboBox *valueFilter(const QString &all)
 {
     auto *box = new QComboBox;
     box->addItem(all, QString());
-    box->setSizeAdjustPolicy(QComboBox::AdjustToContents);
-    box->setMaximumWidth(220);
+    // Not AdjustToContents: that measures every item again on each insert (thousands of scripts).
+    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    box->setMinimumContentsLength(14);
     return box;
 }
 
-// Adds value in sorted place (after the "all" entry) unless it is there already.
-void addValue(QComboBox *box, const QString &value)
+// Adds value in sorted place (after the "all" entry) unless it is there already. `sorted` mirrors
+// the box's values: a binary search there instead of QComboBox::findData, which compares
+// QVariants one by one (quadratic with thousands of distinct scripts).
+void addValue(QComboBox *box, QStringList &sorted, const QString &value)
 {
-    if (value.isEmpty() || box->findData(value) >= 0)
+    const auto at = std::lower_bound(sorted.begin(), sorted.end(), value);
+    if (value.isEmpty() || (at != sorted.end() && *at == value))
         return;
-    int at = 1;
-    while (at < box->count() && box->itemData(at).toString() < value)
-        ++at;
-    box->insertItem(at, value, value);
+    const int index = int(at - sorted.begin());
+    sorted.insert(index, value);
+    box->insertItem(index + 1, value, value);
 }
 
 }  // namespace
@@ -154,6 +159,9 @@ DatasetPanel::DatasetPanel(Session &session, QWidget *parent)
     byValue(m_participant, &DatasetFilter::setParticipant);
     byValue(m_volume, &DatasetFilter::setVolume);
     byValue(m_script, &DatasetFilter::setScript);
+    m_summaryTimer.setSingleShot(true);
+    m_summaryTimer.setInterval(250);
+    connect(&m_summaryTimer, &QTimer::timeout, this, &DatasetPanel::updateSummary);
     connect(m_view, &QTableView::doubleClicked, this, [this](const QModelIndex &index) { openRow(index.row()); });
 
     connect(&m_watcher, &QFutureWatcher<DatasetBatch>::resultsReadyAt, this, [this](int begin, int end) {
@@ -237,6 +245,8 @@ void DatasetPanel::start()
             box->removeItem(1);
         box->setCurrentIndex(0);
     }
+    for (QStringList &values : m_values)
+        values.clear();
     m_filter->setParticipant({});
     m_filter->setVolume({});
     m_filter->setScript({});
@@ -255,6 +265,7 @@ void DatasetPanel::start()
     request.folder = m_folder;
     request.sources = m_sources;
     request.options = m_runOptions;
+    request.jobs = jobs();
     updateSourcesLabel();
     m_progress->setRange(0, 0);  // busy until the files are paired and counted
     m_cancel->setEnabled(true);
@@ -306,7 +317,9 @@ void DatasetPanel::takeBatch(const DatasetBatch &batch)
         m_labels.insert(m_labels.end(), batch.labels.begin(), batch.labels.end());
         m_labelModel->setLabels(m_labels);
     }
-    updateSummary();
+    // The mean of the shown rows is O(rows): refreshed at most every 250 ms while rows stream in.
+    if (!m_summaryTimer.isActive())
+        m_summaryTimer.start();
     emit batchArrived();
 }
 
@@ -314,6 +327,8 @@ void DatasetPanel::whenFinished()
 {
     m_lastLoadMs = m_clock.isValid() ? m_clock.elapsed() : -1;
     m_running = false;
+    m_summaryTimer.stop();
+    updateSummary();
     m_cancel->setEnabled(false);
     const int total = m_pairing ? int(m_pairing->recordings.size()) : 0;
     if (m_progress->maximum() == 0)
@@ -362,9 +377,9 @@ void DatasetPanel::addProblems(const QString &what, const QStringList &lines)
 void DatasetPanel::noteValues(const std::vector<metrics::RecordingMetrics> &rows)
 {
     for (const metrics::RecordingMetrics &m : rows) {
-        addValue(m_participant, m.key.participant);
-        addValue(m_volume, m.key.volume);
-        addValue(m_script, m.key.script);
+        addValue(m_participant, m_values[0], m.key.participant);
+        addValue(m_volume, m_values[1], m.key.volume);
+        addValue(m_script, m_values[2], m.key.script);
     }
 }
 
@@ -449,6 +464,11 @@ bool DatasetPanel::openRow(int viewRow)
         addProblems(tr("Could not be opened"), {e.path() + QLatin1Char('\t') + e.toString()});
         return false;
     }
+}
+
+int DatasetPanel::jobs() const
+{
+    return m_jobs > 0 ? m_jobs : QThread::idealThreadCount();
 }
 
 QString DatasetPanel::statusText() const

@@ -19,6 +19,7 @@
 #include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QHash>
+#include <QTimer>
 #include <QWidget>
 
 class QComboBox;
@@ -55,6 +56,9 @@ public:
     // results are delivered to the GUI thread).
     bool isRunning() const { return m_running; }
     qint64 lastLoadMs() const { return m_lastLoadMs; }
+    // Worker threads for loading and scoring (<= 0: one per core); from the next load on.
+    void setJobs(int jobs) { m_jobs = jobs; }
+    int jobs() const;
 
     // The sources and comparison options of what is shown, as a metrics request (for reports);
     // nullopt when nothing is loaded.
@@ -109,6 +113,7 @@ private:
     QElapsedTimer m_clock;
     qint64 m_lastLoadMs = -1;
     bool m_running = false;
+    int m_jobs = 0;
     std::optional<metrics::Pairing> m_pairing;
     QHash<QString, int> m_pairIndex;  // key -> index in m_pairing->recordings
     QHash<QString, QString> m_annotationFiles;
@@ -123,6 +128,8 @@ private:
     QComboBox *m_mode;
     QLineEdit *m_filterEdit;
     QComboBox *m_participant, *m_volume, *m_script;
+    QStringList m_values[3];  // the three boxes' values, sorted (addValue)
+    QTimer m_summaryTimer;
     QProgressBar *m_progress;
     QPushButton *m_cancel;
     QLabel *m_status;
