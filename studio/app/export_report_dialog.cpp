@@ -149,7 +149,7 @@ bool ExportReportDialog::start()
     m_exportButton->setEnabled(false);
     m_cancelButton->setEnabled(true);
     m_openButton->setEnabled(false);
-    m_job = ReportExportJob::start(std::move(what), QThread::idealThreadCount());
+    m_job = startReportExport(std::move(what), QThread::idealThreadCount());
     m_watcher.setFuture(m_job.future());
     return true;
 }

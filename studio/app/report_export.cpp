@@ -11,7 +11,6 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QPromise>
-#include <QtConcurrent/QtConcurrentRun>
 #include <cmath>
 
 namespace aubs::studio {
@@ -114,19 +113,9 @@ std::optional<metrics::MetricsRequest> recordingRequest(const Session &session, 
     return r;
 }
 
-ReportExportJob ReportExportJob::start(ReportExport what, int jobs)
+ReportExportJob startReportExport(ReportExport what, int jobs)
 {
-    ReportExportJob job;
-    job.m_cancel = std::make_shared<std::atomic_bool>(false);
-    job.m_future = QtConcurrent::run(run, std::move(what), jobs, job.m_cancel);
-    return job;
-}
-
-void ReportExportJob::cancel()
-{
-    if (m_cancel)
-        m_cancel->store(true);
-    m_future.cancel();
+    return ReportExportJob::start(run, std::move(what), jobs);
 }
 
 }  // namespace aubs::studio

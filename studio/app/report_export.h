@@ -6,10 +6,8 @@
 
 #include "core/metrics/metrics_run.h"
 #include "core/report/metrics_report.h"
+#include "widgets/metrics/background_job.h"
 
-#include <QFuture>
-#include <atomic>
-#include <memory>
 
 namespace aubs {
 class Session;
@@ -37,17 +35,8 @@ struct ReportExportOutcome {
 // compare or a track has no file.
 std::optional<metrics::MetricsRequest> recordingRequest(const Session &session, metrics::CompareMode mode, QString *why);
 
-class ReportExportJob {
-public:
-    static ReportExportJob start(ReportExport what, int jobs);
-    ReportExportJob() = default;
-    // Progress 0-100 and the outcome as the future's one result.
-    const QFuture<ReportExportOutcome> &future() const { return m_future; }
-    void cancel();
-
-private:
-    QFuture<ReportExportOutcome> m_future;
-    std::shared_ptr<std::atomic_bool> m_cancel;
-};
+// Progress 0-100 and the outcome as the future's one result.
+using ReportExportJob = BackgroundJob<ReportExportOutcome>;
+ReportExportJob startReportExport(ReportExport what, int jobs);
 
 }  // namespace aubs::studio

@@ -10,7 +10,6 @@
 #include <QFileInfo>
 #include <QPromise>
 #include <QThread>
-#include <QtConcurrent/QtConcurrentRun>
 
 namespace aubs {
 
@@ -125,19 +124,9 @@ void run(QPromise<DatasetBatch> &promise, const DatasetRequest &request, const s
 
 }  // namespace
 
-DatasetJob DatasetJob::start(DatasetRequest request)
+DatasetJob startDatasetJob(DatasetRequest request)
 {
-    DatasetJob job;
-    job.m_cancel = std::make_shared<std::atomic_bool>(false);
-    job.m_future = QtConcurrent::run(run, std::move(request), job.m_cancel);
-    return job;
-}
-
-void DatasetJob::cancel()
-{
-    if (m_cancel)
-        m_cancel->store(true);
-    m_future.cancel();
+    return DatasetJob::start(run, std::move(request));
 }
 
 }  // namespace aubs

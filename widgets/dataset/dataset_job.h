@@ -11,11 +11,9 @@
 
 #include "core/metrics/evaluation_run.h"
 #include "widgets/dataset/dataset_sources.h"
+#include "widgets/metrics/background_job.h"
 
-#include <QFuture>
 #include <QHash>
-#include <atomic>
-#include <memory>
 #include <optional>
 
 namespace aubs {
@@ -54,17 +52,7 @@ QHash<QString, QString> annotationFilesByKey(const QString &folder, const KeyPat
 std::vector<LabelMetrics> labelMetrics(const metrics::PairedRecording &recording, const QStringList &predictionSets,
                                        const QString &annotationFile, const metrics::MetricOptions &options);
 
-class DatasetJob {
-public:
-    static DatasetJob start(DatasetRequest request);
-    DatasetJob() = default;
-
-    const QFuture<DatasetBatch> &future() const { return m_future; }
-    void cancel();
-
-private:
-    QFuture<DatasetBatch> m_future;
-    std::shared_ptr<std::atomic_bool> m_cancel;
-};
+using DatasetJob = BackgroundJob<DatasetBatch>;
+DatasetJob startDatasetJob(DatasetRequest request);
 
 }  // namespace aubs

@@ -29,6 +29,8 @@ namespace aubs {
 
 namespace {
 
+constexpr int kMaxColumnWidth = 130;  // long keys and set names are elided; the tooltip has them
+
 QTableView *makeTable(QAbstractItemModel *model)
 {
     auto *view = new QTableView;
@@ -52,7 +54,7 @@ QComboBox *valueFilter(const QString &all)
     box->addItem(all, QString());
     // Not AdjustToContents: that measures every item again on each insert (thousands of scripts).
     box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    box->setMinimumContentsLength(14);
+    box->setMinimumContentsLength(10);
     return box;
 }
 
@@ -272,7 +274,7 @@ void DatasetPanel::start()
     m_status->setText(tr("Finding and pairing files…"));
     m_clock.start();
     m_running = true;
-    m_job = DatasetJob::start(std::move(request));
+    m_job = startDatasetJob(std::move(request));
     m_watcher.setFuture(m_job.future());
 }
 
@@ -310,8 +312,11 @@ void DatasetPanel::takeBatch(const DatasetBatch &batch)
         m_model->append(batch.recordings);
         // Size the columns to the first chunk once (keys can be long UUIDs); measuring thousands
         // of rows on every batch would stall the GUI.
-        if (first)
+        if (first) {
             m_view->resizeColumnsToContents();
+            for (int c = 0; c < DatasetModel::ColumnCount; ++c)
+                m_view->setColumnWidth(c, std::min(m_view->columnWidth(c), kMaxColumnWidth));
+        }
     }
     if (!batch.labels.empty()) {
         m_labels.insert(m_labels.end(), batch.labels.begin(), batch.labels.end());

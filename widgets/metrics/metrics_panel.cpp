@@ -31,6 +31,11 @@ MetricsPanel::MetricsPanel(Session &session, QWidget *parent)
     m_mode->addItem(tr("Time: on the clock, offsets applied"), QStringLiteral("time"));
     m_mode->setToolTip(tr("Paper mode pairs frames by index and truncates to the shorter track, as the paper's code; "
                           "time mode interpolates each prediction at the ground truth's times."));
+    // Narrow by default: the panel shares the left column with the video.
+    for (QComboBox *box : {m_mode, m_restriction}) {
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(12);
+    }
     m_inside->addItem(tr("only inside"), false);
     m_inside->addItem(tr("everywhere except"), true);
     m_restriction->setToolTip(tr("Score only where a tier (or one of its labels) holds, or everywhere except there."));
