@@ -54,7 +54,7 @@ QComboBox *valueFilter(const QString &all)
     box->addItem(all, QString());
     // Not AdjustToContents: that measures every item again on each insert (thousands of scripts).
     box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    box->setMinimumContentsLength(10);
+    box->setMinimumContentsLength(6);
     return box;
 }
 
@@ -91,18 +91,21 @@ DatasetPanel::DatasetPanel(Session &session, QWidget *parent)
     m_mode->setToolTip(tr("Paper: frames by index, truncated to the shorter file. Time: predictions interpolated at "
                           "the ground truth's times."));
 
+    // Short rows and a wrapping status: the panel must fit beside the video on a small screen.
     auto *sourceRow = new QHBoxLayout;
     for (QWidget *w : {static_cast<QWidget *>(openFolderButton), static_cast<QWidget *>(gtButton),
-                       static_cast<QWidget *>(predButton), static_cast<QWidget *>(m_mode), static_cast<QWidget *>(reloadButton)})
+                       static_cast<QWidget *>(predButton)})
         sourceRow->addWidget(w);
     sourceRow->addStretch(1);
 
     m_sourcesLabel->setWordWrap(true);
     m_sourcesLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
     auto *progressRow = new QHBoxLayout;
+    progressRow->addWidget(m_mode);
+    progressRow->addWidget(reloadButton);
     progressRow->addWidget(m_progress, 1);
     progressRow->addWidget(m_cancel);
-    progressRow->addWidget(m_status, 2);
+    m_status->setWordWrap(true);
     m_progress->setRange(0, 1);
     m_progress->setValue(0);
     m_cancel->setEnabled(false);
@@ -137,6 +140,7 @@ DatasetPanel::DatasetPanel(Session &session, QWidget *parent)
     layout->addLayout(sourceRow);
     layout->addWidget(m_sourcesLabel);
     layout->addLayout(progressRow);
+    layout->addWidget(m_status);
     layout->addLayout(filterRow);
     layout->addWidget(m_tabs, 1);
     layout->addWidget(m_summary);

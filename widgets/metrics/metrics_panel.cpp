@@ -6,7 +6,7 @@
 #include "widgets/session/session.h"
 
 #include <QComboBox>
-#include <QHBoxLayout>
+#include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QSortFilterProxyModel>
@@ -31,22 +31,22 @@ MetricsPanel::MetricsPanel(Session &session, QWidget *parent)
     m_mode->addItem(tr("Time: on the clock, offsets applied"), QStringLiteral("time"));
     m_mode->setToolTip(tr("Paper mode pairs frames by index and truncates to the shorter track, as the paper's code; "
                           "time mode interpolates each prediction at the ground truth's times."));
-    // Narrow by default: the panel shares the left column with the video.
-    for (QComboBox *box : {m_mode, m_restriction}) {
+    // Narrow: the panel shares the left column with the video (the full texts are in the lists).
+    for (QComboBox *box : {m_mode, m_restriction, m_inside}) {
         box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-        box->setMinimumContentsLength(12);
+        box->setMinimumContentsLength(6);
     }
     m_inside->addItem(tr("only inside"), false);
     m_inside->addItem(tr("everywhere except"), true);
     m_restriction->setToolTip(tr("Score only where a tier (or one of its labels) holds, or everywhere except there."));
 
-    auto *controls = new QHBoxLayout;
-    controls->addWidget(new QLabel(tr("Mode:")));
-    controls->addWidget(m_mode);
-    controls->addSpacing(12);
-    controls->addWidget(new QLabel(tr("Annotations:")));
-    controls->addWidget(m_inside);
-    controls->addWidget(m_restriction, 1);
+    auto *controls = new QGridLayout;
+    controls->addWidget(new QLabel(tr("Mode:")), 0, 0);
+    controls->addWidget(m_mode, 0, 1, 1, 2);
+    controls->addWidget(new QLabel(tr("Annotations:")), 1, 0);
+    controls->addWidget(m_inside, 1, 1);
+    controls->addWidget(m_restriction, 1, 2);
+    controls->setColumnStretch(2, 1);
 
     QStringList summaryHeader{tr("Prediction"), tr("Frames")};
     for (metrics::Metric m : metrics::kRecordingMetrics)
