@@ -9,6 +9,7 @@
 #include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QScrollArea>
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QTableWidget>
@@ -73,11 +74,21 @@ MetricsPanel::MetricsPanel(Session &session, QWidget *parent)
     m_shapes->horizontalHeader()->setStretchLastSection(true);
     m_message->setWordWrap(true);
 
-    auto *layout = new QVBoxLayout(this);
+    // In a scroll area: the panel shares the left column with the video and must not make the
+    // window taller than a small screen (its tables need ~250 px; below that it scrolls).
+    auto *content = new QWidget;
+    auto *layout = new QVBoxLayout(content);
     layout->addLayout(controls);
     layout->addWidget(m_summary);
     layout->addWidget(m_message);
     layout->addWidget(m_shapes, 1);
+    auto *scroll = new QScrollArea;
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    auto *outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    outer->addWidget(scroll);
 
     m_debounce.setSingleShot(true);
     m_debounce.setInterval(kDebounceMs);
