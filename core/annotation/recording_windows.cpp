@@ -18,27 +18,30 @@ namespace {
 
 QString tr(const char *text) { return QCoreApplication::translate("aubs", text); }
 
-// Key text -> .eaf path, for a file or every .eaf under a folder.
-QHash<QString, QString> eafFilesByKey(const WindowRequest &request)
+// Key text -> .eaf path, for a file (the empty key: every recording's) or a folder.
+QHash<QString, QString> filesOf(const WindowRequest &request)
 {
     const QFileInfo info(request.annotationsPath);
     if (!info.exists())
         throw FileError(request.annotationsPath, tr("no such file or folder (expected an .eaf file or a folder of them)"));
+    if (info.isFile())
+        return {{QString(), request.annotationsPath}};
+    return eafFilesByKey(request.annotationsPath, request.pattern);
+}
+
+}  // namespace
+
+QHash<QString, QString> eafFilesByKey(const QString &folder, const KeyPattern &pattern)
+{
     QHash<QString, QString> byKey;
-    if (info.isFile()) {
-        byKey.insert(QString(), request.annotationsPath);  // one file: every recording's
-        return byKey;
-    }
-    QDirIterator it(request.annotationsPath, {QStringLiteral("*.eaf")}, QDir::Files, QDirIterator::Subdirectories);
+    QDirIterator it(folder, {QStringLiteral("*.eaf")}, QDir::Files, QDirIterator::Subdirectories);
     while (it.hasNext()) {
         const QString path = it.next();
-        if (const auto key = request.pattern.match(path))
+        if (const auto key = pattern.match(path))
             byKey.insert(key->text, path);
     }
     return byKey;
 }
-
-}  // namespace
 
 void setWindows(metrics::PairedRecording &recording, const AnnotationSet &set, const WindowRequest &request)
 {
@@ -65,7 +68,7 @@ void setWindows(metrics::PairedRecording &recording, const AnnotationSet &set, c
 
 std::function<void(metrics::PairedRecording &)> annotationWindows(const WindowRequest &request)
 {
-    const auto files = std::make_shared<const QHash<QString, QString>>(eafFilesByKey(request));
+    const auto files = std::make_shared<const QHash<QString, QString>>(filesOf(request));
     return [files, request](metrics::PairedRecording &recording) {
         QString path = files->value(files->contains(QString()) ? QString() : recording.key.text);
         if (path.isEmpty()) {

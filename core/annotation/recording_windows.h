@@ -7,6 +7,7 @@
 #include "core/annotation/intervals.h"
 #include "core/metrics/pairing.h"
 
+#include <QHash>
 #include <functional>
 
 namespace aubs::annotation {
@@ -20,6 +21,10 @@ struct WindowRequest {
 
     bool restricts() const { return !include.empty() || !exclude.empty(); }
 };
+
+// Key text -> path of every .eaf under folder whose name the pattern matches (the dataset panel
+// and annotationWindows find a recording's annotations this way).
+QHash<QString, QString> eafFilesByKey(const QString &folder, const KeyPattern &pattern);
 
 // A function for metrics::MetricsRequest::attachWindows. Reads each .eaf when its recording comes;
 // throws FileError (naming the .eaf) for an unreadable file, a tier it lacks, or, when the

@@ -3,6 +3,7 @@
 #include "core/annotation/eaf.h"
 #include "core/annotation/intervals.h"
 #include "core/annotation/metrics_windows.h"
+#include "core/annotation/recording_windows.h"
 #include "core/io/file_error.h"
 #include "core/io/format.h"
 
@@ -12,18 +13,6 @@
 #include <QThread>
 
 namespace aubs {
-
-QHash<QString, QString> annotationFilesByKey(const QString &folder, const KeyPattern &pattern)
-{
-    QHash<QString, QString> out;
-    QDirIterator it(folder, {QStringLiteral("*.eaf")}, QDir::Files, QDirIterator::Subdirectories);
-    while (it.hasNext()) {
-        const QString path = it.next();
-        if (const auto key = pattern.match(QFileInfo(path).fileName()))
-            out.insert(key->text, path);
-    }
-    return out;
-}
 
 std::vector<LabelMetrics> labelMetrics(const metrics::PairedRecording &recording, const QStringList &predictionSets,
                                        const QString &annotationFile, const metrics::MetricOptions &options)
@@ -74,7 +63,7 @@ void run(QPromise<DatasetBatch> &promise, const DatasetRequest &request, const s
         input.groundTruthPath = first.sources->groundTruth;
         input.predictions = first.sources->predictions;
         pairing = metrics::pairFiles(input);
-        first.annotationFiles = annotationFilesByKey(QFileInfo(input.groundTruthPath).isDir()
+        first.annotationFiles = annotation::eafFilesByKey(QFileInfo(input.groundTruthPath).isDir()
                                                          ? input.groundTruthPath
                                                          : QFileInfo(input.groundTruthPath).path(),
                                                      input.groundTruthPattern);

@@ -44,9 +44,6 @@ struct DatasetRequest {
     int chunk = 32;          // recordings per streamed batch
 };
 
-// The .eaf files under folder whose names carry a recording key.
-QHash<QString, QString> annotationFilesByKey(const QString &folder, const KeyPattern &pattern);
-
 // The metrics of one recording per label of every interval tier of its annotations. Throws
 // FileError for unreadable files.
 std::vector<LabelMetrics> labelMetrics(const metrics::PairedRecording &recording, const QStringList &predictionSets,
