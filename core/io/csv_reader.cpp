@@ -26,15 +26,12 @@ const char *nthDelimiter(const char *p, const char *e, char d, size_t k, size_t 
 #if defined(__SSE2__)
     const __m128i wanted = _mm_set1_epi8(d);
     for (; e - p >= 16; p += 16) {
-        unsigned mask = unsigned(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i *>(p)), wanted)));
-        const size_t here = size_t(__builtin_popcount(mask));
-        if (found + here >= k) {
-            for (size_t drop = k - found - 1; drop > 0; --drop)
-                mask &= mask - 1;  // clear the lowest set bit
-            found = k;
-            return p + __builtin_ctz(mask);
-        }
-        found += here;
+        // One step per delimiter in the block (a field is ~13 bytes, so about one): cheaper
+        // than a popcount, which baseline x86-64 has no instruction for (a libgcc call).
+        for (unsigned mask = unsigned(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i *>(p)), wanted)));
+             mask != 0; mask &= mask - 1)
+            if (++found == k)
+                return p + __builtin_ctz(mask);
     }
 #endif
     for (; p < e; ++p)
