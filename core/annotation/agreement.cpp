@@ -1,6 +1,9 @@
 #include "core/annotation/agreement.h"
 
 #include "core/annotation/facs.h"
+#include "core/io/file_error.h"
+
+#include <QCoreApplication>
 
 #include <QJsonArray>
 #include <algorithm>
@@ -234,6 +237,31 @@ QJsonObject AgreementReport::toJson() const
             {QStringLiteral("frames"), frames},
             {QStringLiteral("excludedFrames"), excludedFrames},
             {QStringLiteral("labels"), list}};
+}
+
+AgreementReport agreementFromJson(const QJsonObject &o, const QString &path)
+{
+    if (!o.value(QStringLiteral("labels")).isArray() || !o.value(QStringLiteral("frames")).isDouble())
+        throw FileError(path, QCoreApplication::translate("aubs", "not an `aubs agree --json` output (expected \"frames\" and a \"labels\" array)"));
+    AgreementReport r;
+    r.reference = o.value(QStringLiteral("reference")).toString();
+    r.other = o.value(QStringLiteral("other")).toString();
+    r.frames = o.value(QStringLiteral("frames")).toInt();
+    r.excludedFrames = o.value(QStringLiteral("excludedFrames")).toInt();
+    const auto real = [](const QJsonValue &v) { return v.isDouble() ? v.toDouble() : std::numeric_limits<double>::quiet_NaN(); };
+    for (const QJsonValue &v : o.value(QStringLiteral("labels")).toArray()) {
+        const QJsonObject l = v.toObject();
+        LabelAgreement a;
+        a.label = l.value(QStringLiteral("label")).toString();
+        a.frames = {l.value(QStringLiteral("bothPresent")).toInt(), l.value(QStringLiteral("onlyReference")).toInt(),
+                    l.value(QStringLiteral("onlyOther")).toInt(), l.value(QStringLiteral("bothAbsent")).toInt()};
+        a.events = {l.value(QStringLiteral("referenceEvents")).toInt(), l.value(QStringLiteral("otherEvents")).toInt(),
+                    l.value(QStringLiteral("matchedEvents")).toInt(), real(l.value(QStringLiteral("meanAbsOnsetError"))),
+                    real(l.value(QStringLiteral("meanAbsOffsetError"))), real(l.value(QStringLiteral("meanOnsetError"))),
+                    real(l.value(QStringLiteral("meanOffsetError")))};
+        r.labels.push_back(a);
+    }
+    return r;
 }
 
 }  // namespace aubs::annotation

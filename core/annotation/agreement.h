@@ -52,6 +52,11 @@ struct AgreementReport {
     QJsonObject toJson() const;
 };
 
+// Reads toJson()'s form back (`aubs agree --json` output, for reports): the 2x2 counts and the
+// event figures, from which every score follows. Throws FileError naming path when the object
+// is not such a report.
+AgreementReport agreementFromJson(const QJsonObject &o, const QString &path);
+
 struct OpenFaceAgreementOptions {
     // When set, OpenFace says "present" where AUxx_r >= threshold; otherwise where AUxx_c >= 0.5.
     std::optional<double> intensityThreshold;

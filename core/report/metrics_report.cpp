@@ -364,6 +364,30 @@ void lagSection(ReportDocument &doc, const ReportOptions &o)
     doc.figure(barChartSvg(h), QString());
 }
 
+void agreementSection(ReportDocument &doc, const ReportOptions &o)
+{
+    if (o.agreements.empty())
+        return;
+    doc.heading(tr("Coding agreement"));
+    for (const auto &[source, r] : o.agreements) {
+        ReportTable t;
+        t.header = {tr("AU / label"), tr("kappa"), tr("precision"), tr("recall"), tr("F1"), tr("events (reference / other)"),
+                    tr("matched"), tr("mean |onset| s"), tr("mean |offset| s")};
+        t.numeric = {false, true, true, true, true, true, true, true, true};
+        for (const annotation::LabelAgreement &l : r.labels)
+            t.rows.push_back({l.label, fmt(l.frames.kappa(), 3), fmt(l.frames.precision(), 3), fmt(l.frames.recall(), 3),
+                              fmt(l.frames.f1(), 3), QStringLiteral("%1 / %2").arg(l.events.referenceEvents).arg(l.events.otherEvents),
+                              QString::number(l.events.matched), fmt(l.events.meanAbsOnsetError, 3), fmt(l.events.meanAbsOffsetError, 3)});
+        t.caption = tr("%1 against %2 over %3 frames%4 (%5). Cohen's kappa frame by frame; precision and recall take the "
+                       "first as the reference; events matched one to one by overlap.")
+                        .arg(r.reference, r.other)
+                        .arg(r.frames)
+                        .arg(r.excludedFrames ? tr(", %1 OpenFace frames without tracking left out").arg(r.excludedFrames) : QString())
+                        .arg(source);
+        doc.table(t);
+    }
+}
+
 void videoSection(ReportDocument &doc, const ReportOptions &o)
 {
     if (!o.video)
@@ -484,6 +508,8 @@ ReportContent buildMetricsReport(const MetricsRequest &request, const MetricsRun
     }
     if (!o.lagSource.isEmpty())
         files.emplace_back(tr("lag table"), o.lagSource);
+    for (const auto &a : o.agreements)
+        files.emplace_back(tr("agreement"), a.first);
     if (o.video) {
         files.emplace_back(tr("video"), o.video->pathA);
         files.emplace_back(tr("video"), o.video->pathB);
@@ -503,6 +529,7 @@ ReportContent buildMetricsReport(const MetricsRequest &request, const MetricsRun
         recordingsTable(doc, run);
     }
     lagSection(doc, o);
+    agreementSection(doc, o);
     videoSection(doc, o);
     problemsSection(doc, run);
     provenanceSection(doc, out.provenance);

@@ -5,6 +5,7 @@
 // comparison when given, unpaired files, and provenance. Built as a ReportDocument (HTML here,
 // PDF outside core), with every number also written as CSV/JSON by writeReportData.
 
+#include "core/annotation/agreement.h"
 #include "core/metrics/metrics_run.h"
 #include "core/metrics/video_similarity.h"
 #include "core/report/lag_table.h"
@@ -22,6 +23,8 @@ struct ReportOptions {
     std::vector<LagRow> lag;  // empty: no lag section
     QString lagSource;
     std::optional<metrics::VideoComparison> video;
+    // Agreement of codings with OpenFace or between coders (`aubs agree --json` outputs).
+    std::vector<std::pair<QString, annotation::AgreementReport>> agreements;  // source file, report
     QStringList commandLine;
     int jobs = 1;           // for hashing inputs
 };

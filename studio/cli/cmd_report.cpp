@@ -52,6 +52,9 @@ int run(const QStringList &args)
     parser.addOption({QStringLiteral("lag"), QStringLiteral("Lag table of `aubs lag --out` to summarise."), QStringLiteral("lag.csv")});
     parser.addOption({QStringLiteral("video"), QStringLiteral("Compare two videos (give twice: reference, then compared)."),
                       QStringLiteral("FILE")});
+    parser.addOption({QStringLiteral("agreement"),
+                      QStringLiteral("Include a coding agreement written by `aubs agree --json > FILE.json` (repeatable)."),
+                      QStringLiteral("FILE.json")});
     parser.addOption({QStringLiteral("video-comparison"), QStringLiteral("Include a comparison written by `aubs compare-video --out FILE.json`."),
                       QStringLiteral("FILE.json")});
     parser.addOption({QStringLiteral("no-pdf"), QStringLiteral("Write only the HTML and the data.")});
@@ -78,6 +81,16 @@ int run(const QStringList &args)
         options.lag = report::readLagTable(options.lagSource);
     }
     options.video = videoComparison(parser);
+    for (const QString &path : parser.values(QStringLiteral("agreement"))) {
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly))
+            throw FileError(path, QStringLiteral("cannot open: %1").arg(f.errorString()));
+        QJsonParseError error;
+        const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &error);
+        if (doc.isNull())
+            throw FileError(path, QStringLiteral("not JSON: %1 at byte %2").arg(error.errorString()).arg(error.offset));
+        options.agreements.emplace_back(path, annotation::agreementFromJson(doc.object(), path));
+    }
     options.commandLine = QCoreApplication::arguments();
     options.jobs = jobsOption(parser);
 

@@ -1,6 +1,7 @@
 // Agreement figures against tables worked out by hand (in the comments).
 
 #include "core/annotation/agreement.h"
+#include "core/io/file_error.h"
 #include "core/annotation/facs.h"
 
 #include <QJsonArray>
@@ -154,6 +155,15 @@ private slots:
         QVERIFY(near(r.labels[1].frames.kappa(), 0.6));
         QVERIFY(near(r.labels[1].events.meanOffsetError, -0.2));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, agreeBetweenCoders(a, b, 0));
+
+        // The JSON `aubs agree --json` prints reads back to the same figures (reports use it).
+        const AgreementReport back = agreementFromJson(r.toJson(), QStringLiteral("agree.json"));
+        QCOMPARE(back.frames, r.frames);
+        QCOMPARE(back.labels.size(), r.labels.size());
+        QVERIFY(near(back.labels[0].frames.kappa(), 0.36 / 0.46));
+        QVERIFY(near(back.labels[1].events.meanOffsetError, -0.2));
+        QCOMPARE(back.labels[1].events.matched, r.labels[1].events.matched);
+        QVERIFY_THROWS_EXCEPTION(aubs::FileError, agreementFromJson(QJsonObject{{"x", 1}}, QStringLiteral("bad.json")));
     }
 
     void refusesATrackWithoutAus()
