@@ -507,6 +507,121 @@
         <source>Prediction</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>not an `aubs agree --json` output (expected &quot;frames&quot; and a &quot;labels&quot; array)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>only the channels asked for were read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>only the channels asked for were read: %1 columns skipped</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::AgreementView</name>
+    <message>
+        <source>OpenFace intensity (0-5) from which an AU counts as present</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coding:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>against</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The coding tier taken as the reference (precision and recall count against it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An OpenFace track (AU presence, or intensity at the threshold) or a second coder&apos;s tier</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>AU / label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kappa</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>precision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recall</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>F1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>events ref.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>events other</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>matched</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|onset| s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|offset| s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: OpenFace presence (AUxx_c)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: OpenFace intensity (AUxx_r ≥ threshold)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tier %1 (second coder)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a coding tier (e.g. New FACS tier) to compare.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to compare with: load an OpenFace CSV or add a second tier.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The compared tier no longer exists.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 frames compared</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, %1 OpenFace frames left out (tracking failed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>. Kappa: Cohen&apos;s, frame by frame; precision and recall take the coding as truth; onset/offset: mean error of matched events.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>aubs::AnnotationList</name>
@@ -607,6 +722,14 @@
     </message>
     <message>
         <source>Cannot write %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>List</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Agreement</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -777,9 +900,576 @@
     </message>
 </context>
 <context>
+    <name>aubs::DatasetModel</name>
+    <message>
+        <source>Participant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Volume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::DatasetPanel</name>
+    <message>
+        <source>All participants</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All volumes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All scripts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open folder…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A folder holding the ground-truth folder and prediction folders (files named _pred_&lt;key&gt;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground truth…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add predictions…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paper mode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time mode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paper: frames by index, truncated to the shorter file. Time: predictions interpolated at the ground truth&apos;s times.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Filter by key or prediction…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Double-click a recording to open it in the studio.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Problem</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recordings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Per label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Problems</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scored %1 of %2 recordings…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the ground-truth folder.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a prediction folder.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Finding and pairing files…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground truth without prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: predictions without ground truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Names the key pattern does not match</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keys found twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not be read</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n file(s) could not be read</source>
+        <translation>
+            <numerusform>, %n file could not be read</numerusform>
+            <numerusform>, %n files could not be read</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cancelled: %1 of %2 recordings scored%3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n recording(s) paired, scored in %1 s%2.</source>
+        <translation>
+            <numerusform>%n recording paired, scored in %1 s%2.</numerusform>
+            <numerusform>%n recordings paired, scored in %1 s%2.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Nothing loaded: see Problems.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Problems (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, mean of %n shown recording(s): %2</source>
+        <translation>
+            <numerusform>%1, mean of %n shown recording: %2</numerusform>
+            <numerusform>%1, mean of %n shown recordings: %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No data set: open a folder, or choose the ground truth and prediction folders.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Folder: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground truth: %1
+Predictions: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ground truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not be opened</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a data set folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground-truth folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prediction folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::DatasetSources</name>
+    <message>
+        <source>no such folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected one ground-truth folder and prediction folders (files named _pred_&lt;key&gt;) beside it; found %1 ground-truth and %2 prediction folders. Choose the folders one by one instead.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>aubs::FrameDecoder</name>
     <message>
         <source>cannot open the video (FFmpeg could not read this file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::LabelMetricsModel</name>
+    <message>
+        <source>Prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tier</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recordings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::LagPanel</name>
+    <message>
+        <source>paper: the paper&apos;s raw cross-correlation on frame indices; ncc: a correlation coefficient per lag; ncc-time: ncc on the timestamps (different rates)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The blend-shape track&apos;s offset on the clock, in seconds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Estimate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Apply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Estimate the lag with the chosen method (Ctrl+E)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set the estimated offset on the blend-shape track (Ctrl+Return); undoable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>AU track</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Blend-shape track</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Channels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>[ ] one frame, Shift+[ ] 1 ms, or drag the blend-shape curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>clock time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>correlation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The chosen tracks have none of the channel pairs (e.g. AU26_r in the AU track and jawOpen in the blend-shape track).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 / 5 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2), drag to shift</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No estimate yet: press Estimate (Ctrl+E).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose an AU track, a blend-shape track and a channel pair first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown method %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not estimate the lag: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>max lag %1 frames at %2 Hz (refined %3) · delay %4 s · offset %5 s · peak NCC %6 · peak ratio %7</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no other peak</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lag (frames)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>peak at %1 frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lag (frames at %1 Hz; %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to apply: estimate the lag first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a blend-shape track first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::MetricHeader</name>
+    <message>
+        <source>RMSE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cosine</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Precision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recall</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::MetricsPanel</name>
+    <message>
+        <source>Paper: frames by index</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time: on the clock, offsets applied</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paper mode pairs frames by index and truncates to the shorter track, as the paper&apos;s code; time mode interpolates each prediction at the ground truth&apos;s times.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>only inside</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>everywhere except</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Score only where a tier (or one of its labels) holds, or everywhere except there.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mode:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Annotations:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The paper&apos;s recording-level metrics over all frames and shapes pooled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scored outside %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scored inside %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(none: the whole recording)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::ModelPanel</name>
+    <message>
+        <source>Baseline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The built-in FACS-to-ARKit linear mapping (needs no training)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load model…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A PyTorch checkpoint (.pth) of the paper&apos;s code or a .aubsmodel manifest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Raw input (skip the moving average)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The paper&apos;s models were trained on a 6-frame moving average of the AU intensities</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predict current recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predict folder…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run the model on every OpenFace CSV of a folder and write _pred_&lt;key&gt;.csv files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model: &lt;b&gt;%1&lt;/b&gt; (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Adds the prediction as a track of this recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recording has no OpenFace AU track</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loaded %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Models (*.pth *.aubsmodel *.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicting with %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 frames in %3 ms (%4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Folder of OpenFace CSV files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Folder for the predictions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predict folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 holds no CSV file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 of %3 files (%4 frames) in %5 s, inference %6 s%7</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 files failed:
+%2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -835,6 +1525,21 @@
     </message>
     <message>
         <source>not an aubs project: expected a JSON object</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::RecordingEvaluation</name>
+    <message>
+        <source>No ground-truth track: add one (or set a track&apos;s role to ground truth).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No prediction track to compare with the ground truth.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The annotation selection leaves no time to score.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -944,6 +1649,21 @@
     </message>
     <message>
         <source>Replace data of &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::ShapeMetricsModel</name>
+    <message>
+        <source>Blend shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pearson r</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1111,6 +1831,22 @@
     </message>
     <message>
         <source>cannot write: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no such file or folder (expected an .eaf file or a folder of them)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no tier &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no annotations for recording %1 (expected %1.eaf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1; the file has the tiers: %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1338,6 +2074,10 @@
         <source>Annotations of symbolic tier %1 outside any annotation of %2 were left out.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>tier &apos;%1&apos; is bound to vocabulary &apos;%2&apos;, which the annotations do not hold: written without it</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>aubs::infer</name>
@@ -1547,6 +2287,10 @@
     </message>
     <message>
         <source>tensor %1: storage %2 is described with two different sizes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lacks some of the model&apos;s inputs (%1)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1782,15 +2526,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>cannot be opened as a video</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>frame %1 is %2x%3 but %4&apos;s is %5x%6; render both at one size</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>cannot be written as an MPEG-4 video</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>label (recordings)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2180,11 +2924,189 @@
         <source>read error while hashing</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Per annotation label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMSE per label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean over the recordings that have the label of the RMSE over that label&apos;s frames.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each label&apos;s frames scored on their own (pooled over its intervals within a recording), then averaged over recordings as the paper does.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coding agreement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>AU / label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kappa</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>precision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>F1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>events (reference / other)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>matched</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean |onset| s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean |offset| s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 against %2 over %3 frames%4 (%5). Cohen&apos;s kappa frame by frame; precision and recall take the first as the reference; events matched one to one by overlap.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, %1 OpenFace frames without tracking left out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>agreement</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>aubs::studio::Demo</name>
     <message>
-        <source>&lt;p&gt;&lt;b&gt;This demo combines recordings that are not of the same take.&lt;/b&gt; No public recording has both a face video and an ARKit capture of the same performance, so the tracks do not correspond frame by frame: the demo shows how the studio works, not how well a model performs.&lt;/p&gt;&lt;ul&gt;&lt;li&gt;&lt;b&gt;Ground truth&lt;/b&gt;: a real iPhone ARKit capture made with Epic&apos;s Live Link Face (S07-001.csv, from alexdjulin/LiveLinkFace-CSV-Retarget-For-Motionbuilder, MIT licence, © 2021 Alexandre Donciu-Julin).&lt;/li&gt;&lt;li&gt;&lt;b&gt;Video&lt;/b&gt;: a face video by Wolfgang Langer on Pexels (Pexels licence), as shipped in the py-feat test data (cosanlab/py-feat, MIT licence).&lt;/li&gt;&lt;li&gt;&lt;b&gt;AU input&lt;/b&gt;: a real OpenFace 2.0 output (OpenFace_Test.csv, py-feat test data, MIT licence, © 2022 py-feat authors), from yet another video.&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;Details: resources/demo/NOTICE.md.&lt;/p&gt;</source>
+        <source>&lt;p&gt;&lt;b&gt;This demo combines recordings that are not of the same take.&lt;/b&gt; No public recording has both a face video and an ARKit capture of the same performance, so the tracks do not correspond frame by frame: the demo shows how the studio works, not how well a model performs.&lt;/p&gt;&lt;ul&gt;&lt;li&gt;&lt;b&gt;Ground truth&lt;/b&gt;: a real iPhone ARKit capture made with Epic&apos;s Live Link Face (S07-001.csv, from alexdjulin/LiveLinkFace-CSV-Retarget-For-Motionbuilder, MIT licence, © 2021 Alexandre Donciu-Julin).&lt;/li&gt;&lt;li&gt;&lt;b&gt;Video&lt;/b&gt;: a face video by Wolfgang Langer on Pexels (Pexels licence), as shipped in the py-feat test data (cosanlab/py-feat, MIT licence).&lt;/li&gt;&lt;li&gt;&lt;b&gt;AU input&lt;/b&gt;: a real OpenFace 2.0 output (OpenFace_Test.csv, py-feat test data, MIT licence, © 2022 py-feat authors), from yet another video.&lt;/li&gt;&lt;li&gt;&lt;b&gt;Prediction&lt;/b&gt;: this project&apos;s FACS-to-ARKit baseline model run on that OpenFace output (aubs infer --model baseline).&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;Details: resources/demo/NOTICE.md.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::studio::ExportReportDialog</name>
+    <message>
+        <source>The current recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The data set of the dataset panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Also write the PDF</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a data set in the dataset panel first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paper: frames by index</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time: predictions interpolated at ground-truth times</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shapes whose curves the report plots; none checked: the four the ground truth moves most.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output (HTML):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Title:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Report on:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mode:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shapes to plot:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose where to write the report.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(File &gt; Export report)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Computing the metrics and writing the report…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelled: nothing was written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The report could not be written: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrote %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) could not be read (listed in the report).</source>
+        <translation>
+            <numerusform>%n file could not be read (listed in the report).</numerusform>
+            <numerusform>%n files could not be read (listed in the report).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>HTML report (*.html)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2501,484 +3423,20 @@
         <source>Dataset</source>
         <translation type="unfinished"></translation>
     </message>
-</context>
-<context>
-    <name>aubs::DatasetModel</name>
     <message>
-        <source>Participant</source>
+        <source>Annotations</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Volume</source>
+        <source>Model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Script</source>
+        <source>Avatar</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Prediction</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Frames</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>aubs::DatasetPanel</name>
-    <message>
-        <source>All participants</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>All volumes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>All scripts</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Open folder…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>A folder holding the ground-truth folder and prediction folders (files named _pred_&lt;key&gt;)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ground truth…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Add predictions…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Reload</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Paper mode</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Time mode</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Paper: frames by index, truncated to the shorter file. Time: predictions interpolated at the ground truth's times.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Filter by key or prediction…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Double-click a recording to open it in the studio.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>File</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Problem</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Recordings</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Per label</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Problems</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Scored %1 of %2 recordings…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cancelling…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Choose the ground-truth folder.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Add a prediction folder.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Finding and pairing files…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Could not open</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ground truth without prediction</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: predictions without ground truth</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Names the key pattern does not match</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Keys found twice</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Could not be read</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message numerus="yes">
-        <source>, %n file(s) could not be read</source>
-        <translation>
-            <numerusform>, %n file could not be read</numerusform>
-            <numerusform>, %n files could not be read</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Cancelled: %1 of %2 recordings scored%3.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message numerus="yes">
-        <source>%n recording(s) paired, scored in %1 s%2.</source>
-        <translation>
-            <numerusform>%n recording paired, scored in %1 s%2.</numerusform>
-            <numerusform>%n recordings paired, scored in %1 s%2.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Nothing loaded: see Problems.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Problems (%1)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message numerus="yes">
-        <source>%1, mean of %n shown recording(s): %2</source>
-        <translation>
-            <numerusform>%1, mean of %n shown recording: %2</numerusform>
-            <numerusform>%1, mean of %n shown recordings: %2</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>No data set: open a folder, or choose the ground truth and prediction folders.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Folder: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ground truth: %1
-Predictions: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>none yet</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>ground truth</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Could not be opened</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Open a data set folder</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ground-truth folder</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Prediction folder</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>aubs::DatasetSources</name>
-    <message>
-        <source>no such folder</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>expected one ground-truth folder and prediction folders (files named _pred_&lt;key&gt;) beside it; found %1 ground-truth and %2 prediction folders. Choose the folders one by one instead.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>aubs::LabelMetricsModel</name>
-    <message>
-        <source>Prediction</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Tier</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Label</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Recordings</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Frames</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>aubs::MetricHeader</name>
-    <message>
-        <source>RMSE</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MAE</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>R²</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cosine</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Precision</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Recall</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>aubs::MetricsPanel</name>
-    <message>
-        <source>Paper: frames by index</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Time: on the clock, offsets applied</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Paper mode pairs frames by index and truncates to the shorter track, as the paper's code; time mode interpolates each prediction at the ground truth's times.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>only inside</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>everywhere except</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Score only where a tier (or one of its labels) holds, or everywhere except there.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Mode:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Annotations:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Prediction</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Frames</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The paper's recording-level metrics over all frames and shapes pooled.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Computing…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Scored outside %1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Scored inside %1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>(none: the whole recording)</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>aubs::RecordingEvaluation</name>
-    <message>
-        <source>No ground-truth track: add one (or set a track's role to ground truth).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>No prediction track to compare with the ground truth.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The annotation selection leaves no time to score.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>aubs::ShapeMetricsModel</name>
-    <message>
-        <source>Blend shape</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Prediction</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Pearson r</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>aubs::studio::ExportReportDialog</name>
-    <message>
-        <source>The current recording</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The data set of the dataset panel</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Also write the PDF</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Open report</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export report</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Browse…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Open a data set in the dataset panel first.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Paper: frames by index</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Time: predictions interpolated at ground-truth times</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Shapes whose curves the report plots; none checked: the four the ground truth moves most.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Output (HTML):</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Title:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Report on:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Mode:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Shapes to plot:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cancelling…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Choose where to write the report.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>(File &gt; Export report)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Computing the metrics and writing the report…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cancelled: nothing was written.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The report could not be written: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Wrote %1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message numerus="yes">
-        <source>%n file(s) could not be read (listed in the report).</source>
-        <translation>
-            <numerusform>%n file could not be read (listed in the report).</numerusform>
-            <numerusform>%n files could not be read (listed in the report).</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>HTML report (*.html)</source>
+        <source>Lag</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2993,7 +3451,18 @@ Predictions: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The track "%1" has no file on disk (save it first): the report reads the files.</source>
+        <source>The track &quot;%1&quot; has no file on disk (save it first): the report reads the files.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>cv</name>
+    <message>
+        <source>no such file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot be opened as a video</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -4,690 +4,813 @@
 <context>
     <name>aubs</name>
     <message>
-        <source>'%1' (column %2) and '%3' (column %4) are the same blend shape %5</source>
-        <translation type="unfinished" />
+        <source>&apos;%1&apos; (column %2) and &apos;%3&apos; (column %4) are the same blend shape %5</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>no ARKit blend-shape name among %1 names (first: '%2')</source>
-        <translation type="unfinished" />
+        <source>no ARKit blend-shape name among %1 names (first: &apos;%2&apos;)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 blend shapes and %2 rotations mapped to canonical names</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>unmapped names left out: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>ignored: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>blend shapes absent from the file: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>column '%1' appears twice (columns %2 and %3)</source>
-        <translation type="unfinished" />
+        <source>column &apos;%1&apos; appears twice (columns %2 and %3)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>time %1 s is earlier than the previous row's %2 s</source>
-        <translation type="unfinished" />
+        <source>time %1 s is earlier than the previous row&apos;s %2 s</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>no data rows after the header</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>, leading index column skipped</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 rows with empty or nan cells marked invalid (NaN)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>timestamps from column '%1'; measured rate %2 Hz</source>
-        <translation type="unfinished" />
+        <source>timestamps from column &apos;%1&apos;; measured rate %2 Hz</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>no time column: %1 Hz given by the caller</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>no time column: %1 Hz assumed (%2; override with the rate option)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>plain blend-shape CSV</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>the paper's nominal ARKit rate</source>
-        <translation type="unfinished" />
+        <source>the paper&apos;s nominal ARKit rate</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>MediaPipe blend-shape CSV</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>a webcam's usual rate</source>
-        <translation type="unfinished" />
+        <source>a webcam&apos;s usual rate</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>the track has no ARKit blend-shape channel to write</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>blend shapes absent from the track written as 0: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>rotations absent from the track written as 0: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>cannot write: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">書き込めません: %1</translation>
     </message>
     <message>
         <source>write failed: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>the track has no rate: Live Link Face timecodes need one</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>timecode rate %1 fps for a track at %2 Hz (timecodes count whole frames per second)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 NaN values in valid samples written as empty cells</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 invalid samples written with their values (the paper's layout cannot mark them)</source>
-        <translation type="unfinished" />
+        <source>%1 invalid samples written with their values (the paper&apos;s layout cannot mark them)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 NaN values written as empty cells</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>holds NUL bytes: a binary file, not delimited text</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>empty file: expected a header row</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected a finite number in column '%1', found '%2'</source>
-        <translation type="unfinished" />
+        <source>expected a finite number in column &apos;%1&apos;, found &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>expected %1 fields as in the header, found more</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>expected %1 fields as in the header, found %2: truncated row</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected a number in column '%1', found '%2'</source>
-        <translation type="unfinished" />
+        <source>expected a number in column &apos;%1&apos;, found &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>not a NumPy .npy file (no \x93NUMPY magic)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>truncated .npy header</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>.npy format version %1 is not supported (1 to 3 are)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>truncated .npy header: %1 bytes announced, %2 present</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>.npy header lacks descr, fortran_order or shape: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>.npy shape '(%1)' is not a tuple of sizes</source>
-        <translation type="unfinished" />
+        <source>.npy shape &apos;(%1)&apos; is not a tuple of sizes</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>expected an array of N x 52 blend shapes, found shape (%1)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected float32 or float64 values ('&lt;f4', '&lt;f8'), found dtype '%1'</source>
-        <translation type="unfinished" />
+        <source>expected float32 or float64 values (&apos;&lt;f4&apos;, &apos;&lt;f8&apos;), found dtype &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>unknown byte order in dtype '%1'</source>
-        <translation type="unfinished" />
+        <source>unknown byte order in dtype &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>truncated: shape (%1, %2) of %3 needs %4 bytes of data, the file has %5</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>EmoTalk .npy, %1 x %2 %3%4, alphabetical ARKit order reordered to canonical</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source> (Fortran order)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>rate %1 Hz given by the caller</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>rate %1 Hz (EmoTalk's output rate; the file has no time)</source>
-        <translation type="unfinished" />
+        <source>rate %1 Hz (EmoTalk&apos;s output rate; the file has no time)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 samples with NaN or infinite values marked invalid (NaN)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>file of %1 bytes is larger than the %2 bytes this format may have</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>file of %1 bytes does not fit in the %2 bytes of memory available</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>cannot open: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">開けません: %1</translation>
     </message>
     <message>
         <source>read error: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 rows x %2 columns need %3 MB, more than the %4 MB of memory available</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>a video, not a track (probe it with probeVideo)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>a timecode table (Filename, Timecode), not a track</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>unrecognised format: expected an OpenFace, Live Link Face, blend-shape CSV, EmoTalk .npy, MediaPipe or Audio2Face file</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>unknown format</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>invalid JSON: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected a list of frames (or {"frames": [...]}) of MediaPipe blend-shape results</source>
-        <translation type="unfinished" />
+        <source>expected a list of frames (or {&quot;frames&quot;: [...]}) of MediaPipe blend-shape results</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>no frame holds blend-shape categories ({"categoryName": ..., "score": ...})</source>
-        <translation type="unfinished" />
+        <source>no frame holds blend-shape categories ({&quot;categoryName&quot;: ..., &quot;score&quot;: ...})</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>frame %1 is not a JSON object</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>frame %1: timestamp %2 s is earlier than the previous frame's %3 s</source>
-        <translation type="unfinished" />
+        <source>frame %1: timestamp %2 s is earlier than the previous frame&apos;s %3 s</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>frame %1: category '%2' has no numeric score</source>
-        <translation type="unfinished" />
+        <source>frame %1: category &apos;%2&apos; has no numeric score</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 of %2 frames have a timestamp: expected all or none</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>MediaPipe blend-shape JSON, %1 frames</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 frames without a face marked invalid (NaN)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 frames lacking some categories marked invalid (missing ones NaN)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>timestamps from the frames; measured rate %1 Hz</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>frames carry no timestamps: %1 Hz assumed</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected an Audio2Face export object with 'facsNames' and 'weightMat'</source>
-        <translation type="unfinished" />
+        <source>expected an Audio2Face export object with &apos;facsNames&apos; and &apos;weightMat&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>numPoses is %1 but facsNames lists %2 names</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>numFrames is %1 but weightMat has %2 rows</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected a positive 'exportFps'</source>
-        <translation type="unfinished" />
+        <source>expected a positive &apos;exportFps&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>weightMat row %1 has %2 values, expected numPoses = %3</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>weightMat row %1, pose %2 ('%3'): expected a number</source>
-        <translation type="unfinished" />
+        <source>weightMat row %1, pose %2 (&apos;%3&apos;): expected a number</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Audio2Face JSON export, %1 frames x %2 poses at exportFps %3</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>not a JSON object: %1 at byte %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected a positive number 'fps' (the take's timecode rate)</source>
-        <translation type="unfinished" />
+        <source>expected a positive number &apos;fps&apos; (the take&apos;s timecode rate)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>no 'Timecode' column: not a Live Link Face CSV</source>
-        <translation type="unfinished" />
+        <source>no &apos;Timecode&apos; column: not a Live Link Face CSV</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected a date-time YYYY-MM-DD HH:MM:SS.ffffff in column 'Timecode' like the first row, found '%1'</source>
-        <translation type="unfinished" />
+        <source>expected a date-time YYYY-MM-DD HH:MM:SS.ffffff in column &apos;Timecode&apos; like the first row, found &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected a timecode HH:MM:SS:FF.sss in column 'Timecode', found '%1'</source>
-        <translation type="unfinished" />
+        <source>expected a timecode HH:MM:SS:FF.sss in column &apos;Timecode&apos;, found &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected a non-negative whole number in column '%1', found '%2'</source>
-        <translation type="unfinished" />
+        <source>expected a non-negative whole number in column &apos;%1&apos;, found &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Live Link Face CSV, header '%1'%2</source>
-        <translation type="unfinished" />
+        <source>Live Link Face CSV, header &apos;%1&apos;%2</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>without a count column</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 rows with %2 = 0 (tracking lost) marked invalid, values NaN</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 rows with missing values marked invalid (missing cells are NaN)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>date-time is earlier than the previous row's</source>
-        <translation type="unfinished" />
+        <source>date-time is earlier than the previous row&apos;s</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>date-time timecodes (the paper's preprocessed layout); measured %1 Hz, nominal %2 Hz</source>
-        <translation type="unfinished" />
+        <source>date-time timecodes (the paper&apos;s preprocessed layout); measured %1 Hz, nominal %2 Hz</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>timecode rate %1 fps from %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>frame number %1 does not exist at the %2 fps of %3</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>frame number %1 is above any timecode rate (at most 120 fps)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>timecode rate %1 fps inferred from the largest frame number %2 (no take.json)%3</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>; uncertain: the take is shorter than one second</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>timecode is earlier than the previous row's</source>
-        <translation type="unfinished" />
+        <source>timecode is earlier than the previous row&apos;s</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>timecode wraps past midnight %1 time(s): continued on the next day</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>rows step %1 timecode frames: %2 samples/s on a %3 fps timecode</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>measured rate %1 Hz ((N - 1) / span)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>starts at timecode %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>nominal rate %1 Hz given by the caller</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>no 'timestamp' column (nor 'face' of single-image output): not an OpenFace CSV</source>
-        <translation type="unfinished" />
+        <source>no &apos;timestamp&apos; column (nor &apos;face&apos; of single-image output): not an OpenFace CSV</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>columns '%1' and '%2' are the same action unit</source>
-        <translation type="unfinished" />
+        <source>columns &apos;%1&apos; and &apos;%2&apos; are the same action unit</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>single-image output: one row per detected face, no timestamps</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>timestamp %1 s is earlier than the previous row's %2 s</source>
-        <translation type="unfinished" />
+        <source>timestamp %1 s is earlier than the previous row&apos;s %2 s</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>', ' separator</source>
-        <translation type="unfinished" />
+        <source>&apos;, &apos; separator</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>',' separator</source>
-        <translation type="unfinished" />
+        <source>&apos;,&apos; separator</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>2018 header (no face_id, no gaze_angle)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>current header</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>OpenFace CSV, %1; %2 AU columns, %3 channels</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 samples with success = 0 marked invalid (values kept)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 samples with confidence below %2 marked invalid (values kept)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 samples with empty or nan cells marked invalid (NaN)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 rows of other faces than face_id %2 skipped</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>nominal rate %1 Hz measured from the timestamps as (N - 1) / span</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>a rate above any face camera's: the timestamps may count frames of an image sequence, not seconds</source>
-        <translation type="unfinished" />
+        <source>a rate above any face camera&apos;s: the timestamps may count frames of an image sequence, not seconds</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>expected the header Filename,Timecode</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>expected %1 fields as in the header, found %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected a timecode HH:MM:SS:FF, found '%1'</source>
-        <translation type="unfinished" />
+        <source>expected a timecode HH:MM:SS:FF, found &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>cannot open: no such file</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>OpenCV's FFmpeg backend cannot open this file as a video</source>
-        <translation type="unfinished" />
+        <source>OpenCV&apos;s FFmpeg backend cannot open this file as a video</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>the video reports no frame rate</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>the video reports no frames</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>no X display (DISPLAY is not set): VTK on this system renders through GLX only; run under xvfb-run</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>the X display %1 cannot be opened</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Ground truth</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">正解データ</translation>
     </message>
     <message>
         <source>Prediction</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">予測</translation>
+    </message>
+    <message>
+        <source>not an `aubs agree --json` output (expected &quot;frames&quot; and a &quot;labels&quot; array)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>only the channels asked for were read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>only the channels asked for were read: %1 columns skipped</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::AgreementView</name>
+    <message>
+        <source>OpenFace intensity (0-5) from which an AU counts as present</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coding:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>against</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The coding tier taken as the reference (precision and recall count against it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An OpenFace track (AU presence, or intensity at the threshold) or a second coder&apos;s tier</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>AU / label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kappa</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>precision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recall</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>F1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>events ref.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>events other</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>matched</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|onset| s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|offset| s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: OpenFace presence (AUxx_c)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: OpenFace intensity (AUxx_r ≥ threshold)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tier %1 (second coder)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a coding tier (e.g. New FACS tier) to compare.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to compare with: load an OpenFace CSV or add a second tier.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The compared tier no longer exists.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 frames compared</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, %1 OpenFace frames left out (tracking failed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>. Kappa: Cohen&apos;s, frame by frame; precision and recall take the coding as truth; onset/offset: mean error of matched events.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::AnnotationList</name>
     <message>
         <source>Search tiers, labels and text</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::AnnotationPanel</name>
     <message>
         <source>New tier</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Tier name:</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>New point tier</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>New FACS tier</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Coder or tier name:</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>FACS</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Label: </source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The label new annotations get (drag in a row, or Enter to start and end one while playing). A vocabulary entry's key does the same with its label.</source>
-        <translation type="unfinished" />
+        <source>The label new annotations get (drag in a row, or Enter to start and end one while playing). A vocabulary entry&apos;s key does the same with its label.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Import ELAN…</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Import ELAN file</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>ELAN files (*.eaf)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Export ELAN…</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Export ELAN file</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Export table…</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Export annotations as a table</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Tab-delimited text (*.txt *.tsv);;CSV (*.csv)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 (key %2)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>New FACS tier %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Imported %1.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Imported %1. %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Exported %1.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Exported %1. %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Cannot write %1: %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>List</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Agreement</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::AnnotationTableModel</name>
     <message>
         <source>Tier</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">階層</translation>
     </message>
     <message>
         <source>Start (s)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>End (s)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Duration (s)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Label</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">ラベル</translation>
     </message>
     <message>
         <source>Text</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::AnnotationTracksView</name>
     <message>
         <source>No annotation tiers: add one with the toolbar, or import an ELAN file.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>FACS</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>points</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::AvatarPanel</name>
     <message>
         <source>Front</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Three-quarter</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Profile</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Side by side</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Error overlay</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Each prediction coloured by its per-vertex distance from the ground truth (blue 0, red the largest)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>This avatar has no %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::AvatarView</name>
     <message>
         <source>%1: error vs %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -777,10 +900,575 @@
     </message>
 </context>
 <context>
+    <name>aubs::DatasetModel</name>
+    <message>
+        <source>Participant</source>
+        <translation>参加者</translation>
+    </message>
+    <message>
+        <source>Volume</source>
+        <translation>音量</translation>
+    </message>
+    <message>
+        <source>Script</source>
+        <translation>スクリプト</translation>
+    </message>
+    <message>
+        <source>Prediction</source>
+        <translation>予測</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>フレーム</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::DatasetPanel</name>
+    <message>
+        <source>All participants</source>
+        <translation>すべての参加者</translation>
+    </message>
+    <message>
+        <source>All volumes</source>
+        <translation>すべての音量</translation>
+    </message>
+    <message>
+        <source>All scripts</source>
+        <translation>すべてのスクリプト</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
+    </message>
+    <message>
+        <source>Open folder…</source>
+        <translation>フォルダーを開く…</translation>
+    </message>
+    <message>
+        <source>A folder holding the ground-truth folder and prediction folders (files named _pred_&lt;key&gt;)</source>
+        <translation>正解データのフォルダーと予測のフォルダー（ファイル名 _pred_&lt;key&gt;）を含むフォルダー</translation>
+    </message>
+    <message>
+        <source>Ground truth…</source>
+        <translation>正解データ…</translation>
+    </message>
+    <message>
+        <source>Add predictions…</source>
+        <translation>予測を追加…</translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation>再読み込み</translation>
+    </message>
+    <message>
+        <source>Paper mode</source>
+        <translation>論文モード</translation>
+    </message>
+    <message>
+        <source>Time mode</source>
+        <translation>時間モード</translation>
+    </message>
+    <message>
+        <source>Paper: frames by index, truncated to the shorter file. Time: predictions interpolated at the ground truth&apos;s times.</source>
+        <translation>論文: フレームを番号で対応付け、短い方のファイルに合わせて切り詰めます。時間: 予測を正解データの時刻で補間します。</translation>
+    </message>
+    <message>
+        <source>Filter by key or prediction…</source>
+        <translation>キーまたは予測で絞り込み…</translation>
+    </message>
+    <message>
+        <source>Double-click a recording to open it in the studio.</source>
+        <translation>収録をダブルクリックするとスタジオで開きます。</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>ファイル</translation>
+    </message>
+    <message>
+        <source>Problem</source>
+        <translation>問題</translation>
+    </message>
+    <message>
+        <source>Recordings</source>
+        <translation>収録</translation>
+    </message>
+    <message>
+        <source>Per label</source>
+        <translation>ラベル別</translation>
+    </message>
+    <message>
+        <source>Problems</source>
+        <translation>問題</translation>
+    </message>
+    <message>
+        <source>Scored %1 of %2 recordings…</source>
+        <translation>%2 件中 %1 件の収録を評価しました…</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>キャンセルしています…</translation>
+    </message>
+    <message>
+        <source>Choose the ground-truth folder.</source>
+        <translation>正解データのフォルダーを選んでください。</translation>
+    </message>
+    <message>
+        <source>Add a prediction folder.</source>
+        <translation>予測のフォルダーを追加してください。</translation>
+    </message>
+    <message>
+        <source>Finding and pairing files…</source>
+        <translation>ファイルを探して対応付けています…</translation>
+    </message>
+    <message>
+        <source>Could not open</source>
+        <translation>開けませんでした</translation>
+    </message>
+    <message>
+        <source>Ground truth without prediction</source>
+        <translation>予測のない正解データ</translation>
+    </message>
+    <message>
+        <source>%1: predictions without ground truth</source>
+        <translation>%1: 正解データのない予測</translation>
+    </message>
+    <message>
+        <source>Names the key pattern does not match</source>
+        <translation>キーのパターンに一致しない名前</translation>
+    </message>
+    <message>
+        <source>Keys found twice</source>
+        <translation>重複したキー</translation>
+    </message>
+    <message>
+        <source>Could not be read</source>
+        <translation>読み込めなかったファイル</translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n file(s) could not be read</source>
+        <translation>
+            <numerusform>、%n 個のファイルを読み込めませんでした</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cancelled: %1 of %2 recordings scored%3.</source>
+        <translation>キャンセルしました: %2 件中 %1 件の収録を評価済み%3。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n recording(s) paired, scored in %1 s%2.</source>
+        <translation>
+            <numerusform>%n 件の収録を対応付け、%1 秒で評価しました%2。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Nothing loaded: see Problems.</source>
+        <translation>何も読み込まれませんでした: 「問題」を見てください。</translation>
+    </message>
+    <message>
+        <source>Problems (%1)</source>
+        <translation>問題 (%1)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, mean of %n shown recording(s): %2</source>
+        <translation>
+            <numerusform>%1、表示中の %n 件の収録の平均: %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No data set: open a folder, or choose the ground truth and prediction folders.</source>
+        <translation>データセットがありません: フォルダーを開くか、正解データと予測のフォルダーを選んでください。</translation>
+    </message>
+    <message>
+        <source>Folder: %1</source>
+        <translation>フォルダー: %1</translation>
+    </message>
+    <message>
+        <source>Ground truth: %1
+Predictions: %2</source>
+        <translation>正解データ: %1
+予測: %2</translation>
+    </message>
+    <message>
+        <source>none yet</source>
+        <translation>まだありません</translation>
+    </message>
+    <message>
+        <source>ground truth</source>
+        <translation>正解データ</translation>
+    </message>
+    <message>
+        <source>Could not be opened</source>
+        <translation>開けなかった収録</translation>
+    </message>
+    <message>
+        <source>Open a data set folder</source>
+        <translation>データセットのフォルダーを開く</translation>
+    </message>
+    <message>
+        <source>Ground-truth folder</source>
+        <translation>正解データのフォルダー</translation>
+    </message>
+    <message>
+        <source>Prediction folder</source>
+        <translation>予測のフォルダー</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::DatasetSources</name>
+    <message>
+        <source>no such folder</source>
+        <translation>フォルダーがありません</translation>
+    </message>
+    <message>
+        <source>expected one ground-truth folder and prediction folders (files named _pred_&lt;key&gt;) beside it; found %1 ground-truth and %2 prediction folders. Choose the folders one by one instead.</source>
+        <translation>正解データのフォルダー 1 つと、その横に予測のフォルダー（ファイル名 _pred_&lt;key&gt;）が必要です。正解データのフォルダーが %1 個、予測のフォルダーが %2 個見つかりました。フォルダーを 1 つずつ選んでください。</translation>
+    </message>
+</context>
+<context>
     <name>aubs::FrameDecoder</name>
     <message>
         <source>cannot open the video (FFmpeg could not read this file)</source>
         <translation>動画を開けません（FFmpeg がこのファイルを読めませんでした）</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::LabelMetricsModel</name>
+    <message>
+        <source>Prediction</source>
+        <translation>予測</translation>
+    </message>
+    <message>
+        <source>Tier</source>
+        <translation>階層</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>ラベル</translation>
+    </message>
+    <message>
+        <source>Recordings</source>
+        <translation>収録</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>フレーム</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::LagPanel</name>
+    <message>
+        <source>paper: the paper&apos;s raw cross-correlation on frame indices; ncc: a correlation coefficient per lag; ncc-time: ncc on the timestamps (different rates)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The blend-shape track&apos;s offset on the clock, in seconds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Estimate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Apply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Estimate the lag with the chosen method (Ctrl+E)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set the estimated offset on the blend-shape track (Ctrl+Return); undoable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>AU track</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Blend-shape track</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Channels</source>
+        <translation type="unfinished">チャンネル</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>[ ] one frame, Shift+[ ] 1 ms, or drag the blend-shape curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation type="unfinished">オフセット</translation>
+    </message>
+    <message>
+        <source>clock time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>correlation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The chosen tracks have none of the channel pairs (e.g. AU26_r in the AU track and jawOpen in the blend-shape track).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 / 5 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2), drag to shift</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No estimate yet: press Estimate (Ctrl+E).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose an AU track, a blend-shape track and a channel pair first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown method %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not estimate the lag: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>max lag %1 frames at %2 Hz (refined %3) · delay %4 s · offset %5 s · peak NCC %6 · peak ratio %7</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no other peak</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lag (frames)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>peak at %1 frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lag (frames at %1 Hz; %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to apply: estimate the lag first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a blend-shape track first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::MetricHeader</name>
+    <message>
+        <source>RMSE</source>
+        <translation>RMSE</translation>
+    </message>
+    <message>
+        <source>MAE</source>
+        <translation>MAE</translation>
+    </message>
+    <message>
+        <source>R²</source>
+        <translation>R²</translation>
+    </message>
+    <message>
+        <source>Cosine</source>
+        <translation>コサイン</translation>
+    </message>
+    <message>
+        <source>Precision</source>
+        <translation>適合率</translation>
+    </message>
+    <message>
+        <source>Recall</source>
+        <translation>再現率</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::MetricsPanel</name>
+    <message>
+        <source>Paper: frames by index</source>
+        <translation>論文: フレーム番号で対応付け</translation>
+    </message>
+    <message>
+        <source>Time: on the clock, offsets applied</source>
+        <translation>時間: 時計上で、オフセットを適用</translation>
+    </message>
+    <message>
+        <source>Paper mode pairs frames by index and truncates to the shorter track, as the paper&apos;s code; time mode interpolates each prediction at the ground truth&apos;s times.</source>
+        <translation>論文モードは論文のコードと同じくフレームを番号で対応付け、短い方のトラックに合わせて切り詰めます。時間モードは各予測を正解データの時刻で補間します。</translation>
+    </message>
+    <message>
+        <source>only inside</source>
+        <translation>内側のみ</translation>
+    </message>
+    <message>
+        <source>everywhere except</source>
+        <translation>以外のすべて</translation>
+    </message>
+    <message>
+        <source>Score only where a tier (or one of its labels) holds, or everywhere except there.</source>
+        <translation>階層（またはそのラベル）の区間だけ、またはそれ以外のすべてで評価します。</translation>
+    </message>
+    <message>
+        <source>Mode:</source>
+        <translation>モード:</translation>
+    </message>
+    <message>
+        <source>Annotations:</source>
+        <translation>アノテーション:</translation>
+    </message>
+    <message>
+        <source>Prediction</source>
+        <translation>予測</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>フレーム</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s recording-level metrics over all frames and shapes pooled.</source>
+        <translation>全フレーム・全シェイプをまとめた論文の収録単位の指標。</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>計算しています…</translation>
+    </message>
+    <message>
+        <source>Scored outside %1.</source>
+        <translation>%1 の外側で評価しました。</translation>
+    </message>
+    <message>
+        <source>Scored inside %1.</source>
+        <translation>%1 の内側で評価しました。</translation>
+    </message>
+    <message>
+        <source>(none: the whole recording)</source>
+        <translation>（なし: 収録全体）</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::ModelPanel</name>
+    <message>
+        <source>Baseline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The built-in FACS-to-ARKit linear mapping (needs no training)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load model…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A PyTorch checkpoint (.pth) of the paper&apos;s code or a .aubsmodel manifest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Raw input (skip the moving average)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The paper&apos;s models were trained on a 6-frame moving average of the AU intensities</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predict current recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predict folder…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run the model on every OpenFace CSV of a folder and write _pred_&lt;key&gt;.csv files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model: &lt;b&gt;%1&lt;/b&gt; (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Adds the prediction as a track of this recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recording has no OpenFace AU track</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loaded %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Models (*.pth *.aubsmodel *.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicting with %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 frames in %3 ms (%4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Folder of OpenFace CSV files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Folder for the predictions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predict folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 holds no CSV file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished">キャンセル</translation>
+    </message>
+    <message>
+        <source>%1: %2 of %3 files (%4 frames) in %5 s, inference %6 s%7</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 files failed:
+%2</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -798,24 +1486,24 @@
         <translation>このスタジオで読めない形式です（OpenFace・Live Link Face の CSV、ブレンドシェイプ CSV、.npy、MediaPipe、Audio2Face JSON、動画のいずれかが必要です）</translation>
     </message>
     <message>
-        <source>not an aubs project: expected "format": "aubs-project"</source>
-        <translation>aubs のプロジェクトではありません: "format": "aubs-project" が必要です</translation>
+        <source>not an aubs project: expected &quot;format&quot;: &quot;aubs-project&quot;</source>
+        <translation>aubs のプロジェクトではありません: &quot;format&quot;: &quot;aubs-project&quot; が必要です</translation>
     </message>
     <message>
         <source>project schema version %1 is not supported (this studio reads 1 to %2)</source>
         <translation>プロジェクトのスキーマ版 %1 には対応していません（このスタジオが読めるのは 1 から %2 まで）</translation>
     </message>
     <message>
-        <source>"tracks" must be an array</source>
-        <translation>"tracks" は配列でなければなりません</translation>
+        <source>&quot;tracks&quot; must be an array</source>
+        <translation>&quot;tracks&quot; は配列でなければなりません</translation>
     </message>
     <message>
         <source>track %1: expected an object</source>
         <translation>トラック %1: オブジェクトが必要です</translation>
     </message>
     <message>
-        <source>track %1: "path" is missing</source>
-        <translation>トラック %1: "path" がありません</translation>
+        <source>track %1: &quot;path&quot; is missing</source>
+        <translation>トラック %1: &quot;path&quot; がありません</translation>
     </message>
     <message>
         <source>file not found</source>
@@ -836,6 +1524,21 @@
     <message>
         <source>not an aubs project: expected a JSON object</source>
         <translation>aubs のプロジェクトではありません: JSON オブジェクトが必要です</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::RecordingEvaluation</name>
+    <message>
+        <source>No ground-truth track: add one (or set a track&apos;s role to ground truth).</source>
+        <translation>正解データのトラックがありません: 追加するか、トラックの役割を正解データにしてください。</translation>
+    </message>
+    <message>
+        <source>No prediction track to compare with the ground truth.</source>
+        <translation>正解データと比べる予測のトラックがありません。</translation>
+    </message>
+    <message>
+        <source>The annotation selection leaves no time to score.</source>
+        <translation>選んだアノテーションでは評価する時間が残りません。</translation>
     </message>
 </context>
 <context>
@@ -895,15 +1598,15 @@
         <translation>トラック %1 はありません（この録画のトラック数は %2）。</translation>
     </message>
     <message>
-        <source>The track "%1" has neither data nor a video.</source>
+        <source>The track &quot;%1&quot; has neither data nor a video.</source>
         <translation>トラック「%1」にはデータも動画もありません。</translation>
     </message>
     <message>
-        <source>Add track "%1"</source>
+        <source>Add track &quot;%1&quot;</source>
         <translation>トラック「%1」の追加</translation>
     </message>
     <message>
-        <source>Remove track "%1"</source>
+        <source>Remove track &quot;%1&quot;</source>
         <translation>トラック「%1」の削除</translation>
     </message>
     <message>
@@ -915,7 +1618,7 @@
         <translation>トラック名は空にできません。</translation>
     </message>
     <message>
-        <source>Rename track to "%1"</source>
+        <source>Rename track to &quot;%1&quot;</source>
         <translation>トラック名を「%1」に変更</translation>
     </message>
     <message>
@@ -923,11 +1626,11 @@
         <translation>動画の役割を持てるのは動画だけです。</translation>
     </message>
     <message>
-        <source>Change role of "%1"</source>
+        <source>Change role of &quot;%1&quot;</source>
         <translation>「%1」の役割の変更</translation>
     </message>
     <message>
-        <source>"%1" has no samples to re-time.</source>
+        <source>&quot;%1&quot; has no samples to re-time.</source>
         <translation>「%1」には時刻を付け直すサンプルがありません。</translation>
     </message>
     <message>
@@ -935,7 +1638,7 @@
         <translation>レートは 0 から 1000 Hz の間でなければなりません（指定値 %1）。</translation>
     </message>
     <message>
-        <source>Set rate of "%1" to %2 Hz</source>
+        <source>Set rate of &quot;%1&quot; to %2 Hz</source>
         <translation>「%1」のレートを %2 Hz に設定</translation>
     </message>
     <message>
@@ -943,8 +1646,23 @@
         <translation>置き換え先にはデータも動画もありません。</translation>
     </message>
     <message>
-        <source>Replace data of "%1"</source>
+        <source>Replace data of &quot;%1&quot;</source>
         <translation>「%1」のデータの置き換え</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::ShapeMetricsModel</name>
+    <message>
+        <source>Blend shape</source>
+        <translation>ブレンドシェイプ</translation>
+    </message>
+    <message>
+        <source>Prediction</source>
+        <translation>予測</translation>
+    </message>
+    <message>
+        <source>Pearson r</source>
+        <translation>ピアソン r</translation>
     </message>
 </context>
 <context>
@@ -998,7 +1716,7 @@
         <translation>オフセット</translation>
     </message>
     <message>
-        <source>Offset of "%1" on the clock (seconds; positive: later):</source>
+        <source>Offset of &quot;%1&quot; on the clock (seconds; positive: later):</source>
         <translation>時計上での「%1」のオフセット（秒、正の値で後ろへ）:</translation>
     </message>
     <message>
@@ -1006,7 +1724,7 @@
         <translation>レート</translation>
     </message>
     <message>
-        <source>Sample rate of "%1" (Hz); samples are re-timed to i / rate:</source>
+        <source>Sample rate of &quot;%1&quot; (Hz); samples are re-timed to i / rate:</source>
         <translation>「%1」のサンプルレート（Hz）。サンプルの時刻は i / レート に付け直されます:</translation>
     </message>
     <message>
@@ -1018,7 +1736,7 @@
         <translation>名前:</translation>
     </message>
     <message>
-        <source>Locate "%1"</source>
+        <source>Locate &quot;%1&quot;</source>
         <translation>「%1」の場所を指定</translation>
     </message>
 </context>
@@ -1084,1108 +1802,1309 @@
     <name>aubs::VtkGlWidget</name>
     <message>
         <source>The %1 platform cannot show OpenGL widgets: the avatar is not drawn here.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>OpenGL is not available here (platform %1): the avatar cannot be drawn.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>OpenGL %1.%2 is too old for the avatar view (3.2 is needed).</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>OpenGL is not available here: the avatar cannot be drawn.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::annotation</name>
     <message>
-        <source>There is no tier named '%1'.</source>
-        <translation type="unfinished" />
+        <source>There is no tier named &apos;%1&apos;.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>cannot open: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">開けません: %1</translation>
     </message>
     <message>
         <source>cannot write: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">書き込めません: %1</translation>
+    </message>
+    <message>
+        <source>no such file or folder (expected an .eaf file or a folder of them)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no tier &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no annotations for recording %1 (expected %1.eaf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1; the file has the tiers: %2</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::annotation::AnnotationDocument</name>
     <message>
         <source>Annotation times must be finite numbers.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>An annotation cannot end (%1 s) before it starts (%2 s).</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Tier '%1' holds points: start and end must be equal.</source>
-        <translation type="unfinished" />
+        <source>Tier &apos;%1&apos; holds points: start and end must be equal.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Tier '%1' holds intervals: an annotation needs a duration.</source>
-        <translation type="unfinished" />
+        <source>Tier &apos;%1&apos; holds intervals: an annotation needs a duration.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>An apex must lie between onset and offset of a FACS event.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Intensity is one of FACS's letters A-E, on FACS tiers only.</source>
-        <translation type="unfinished" />
+        <source>Intensity is one of FACS&apos;s letters A-E, on FACS tiers only.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>An annotation's value must be a finite number.</source>
-        <translation type="unfinished" />
+        <source>An annotation&apos;s value must be a finite number.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>'%1' is not in the vocabulary '%2' of tier '%3'.</source>
-        <translation type="unfinished" />
+        <source>&apos;%1&apos; is not in the vocabulary &apos;%2&apos; of tier &apos;%3&apos;.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>A tier needs a name.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>A tier named '%1' exists already.</source>
-        <translation type="unfinished" />
+        <source>A tier named &apos;%1&apos; exists already.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>There is no vocabulary '%1'.</source>
-        <translation type="unfinished" />
+        <source>There is no vocabulary &apos;%1&apos;.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Add tier %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Tier '%1' depends on '%2': remove it first.</source>
-        <translation type="unfinished" />
+        <source>Tier &apos;%1&apos; depends on &apos;%2&apos;: remove it first.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Remove tier %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Rename tier %1 to %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Tier '%1' uses '%2', which vocabulary '%3' lacks.</source>
-        <translation type="unfinished" />
+        <source>Tier &apos;%1&apos; uses &apos;%2&apos;, which vocabulary &apos;%3&apos; lacks.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Set vocabulary of %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>A vocabulary needs an id.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Tier '%1' uses '%2': the vocabulary must keep it.</source>
-        <translation type="unfinished" />
+        <source>Tier &apos;%1&apos; uses &apos;%2&apos;: the vocabulary must keep it.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Edit vocabulary %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Add annotation %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Tier '%1' has no annotation %2.</source>
-        <translation type="unfinished" />
+        <source>Tier &apos;%1&apos; has no annotation %2.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Remove annotation %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Edit annotation %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Tier names must be unique and not empty ('%1').</source>
-        <translation type="unfinished" />
+        <source>Tier names must be unique and not empty (&apos;%1&apos;).</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Tier '%1' refers to a missing vocabulary '%2'.</source>
-        <translation type="unfinished" />
+        <source>Tier &apos;%1&apos; refers to a missing vocabulary &apos;%2&apos;.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Replace annotations</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::annotation::EafParser</name>
     <message>
         <source>expected an XML document</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>expected ANNOTATION_DOCUMENT as the root element, found %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 needs the attribute %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Element %1 is not part of EAF 3.0; it was kept as it is.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>TIME_UNITS must be milliseconds, PAL-frames or NTSC-frames, not '%1'</source>
-        <translation type="unfinished" />
+        <source>TIME_UNITS must be milliseconds, PAL-frames or NTSC-frames, not &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Times were given in %1; the studio writes milliseconds.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 must be a whole number, not '%2'</source>
-        <translation type="unfinished" />
+        <source>%1 must be a whole number, not &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>TIME_ORDER holds TIME_SLOT elements only, not %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>time slot %1 is defined twice</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>TIER holds ANNOTATION elements only, not %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>expected ALIGNABLE_ANNOTATION or REF_ANNOTATION, found %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>The %1 attribute of single annotations is not kept.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>The EXT_REF of controlled vocabularies is not kept.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Vocabulary %1 has values in several languages; only %2 is kept.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 time slots had no time value; they were placed evenly between their aligned neighbours and are written back aligned.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>annotation id %1 is used twice</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>the PREVIOUS_ANNOTATION chain of annotation %1 is broken</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>annotation %1 refers to an unknown time slot %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>annotation %1 ends before it starts</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>annotation %1 refers to an unknown annotation %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>annotation %1 refers to itself through its parents</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>annotation %1 on tier %2 must hold a number, not '%3'</source>
-        <translation type="unfinished" />
+        <source>annotation %1 on tier %2 must hold a number, not &apos;%3&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tier %1 refers to an unknown linguistic type %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>linguistic type %1 refers to an unknown vocabulary %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tier id %1 is used twice</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::annotation::EafWriter</name>
     <message>
         <source>EAF stores whole milliseconds: finer times were rounded.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Annotations of symbolic tier %1 outside any annotation of %2 were left out.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tier &apos;%1&apos; is bound to vocabulary &apos;%2&apos;, which the annotations do not hold: written without it</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::infer</name>
     <message>
         <source>the state_dict has no %1 (its keys: %2)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 has shape %2, expected %3 dimensions</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1: only one unidirectional GRU layer (the paper's models) is supported</source>
-        <translation type="unfinished" />
+        <source>%1: only one unidirectional GRU layer (the paper&apos;s models) is supported</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 weights do not fit together: %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>the model has %1 outputs; a checkpoint names none, so only the paper's 52 (or 61 with rotations) are understood: describe other outputs in a .aubsmodel manifest</source>
-        <translation type="unfinished" />
+        <source>the model has %1 outputs; a checkpoint names none, so only the paper&apos;s 52 (or 61 with rotations) are understood: describe other outputs in a .aubsmodel manifest</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>manifest: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 must be an array of names</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 must hold only strings</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>input channel %1 is not an action unit</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>output channel %1 is not an ARKit blend shape or rotation</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>map entry %1 is not among the outputs</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>map entry %1 has no "weights" object</source>
-        <translation type="unfinished" />
+        <source>map entry %1 has no &quot;weights&quot; object</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>map entry %1 uses %2, which is not an input</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>map entry %1: the weight of %2 is not a number</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>architecture %1 is not one of GRUNetPack, GRUNet, GRUNetNeg, FCNet</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1, GRU hidden size %2, read from a PyTorch state_dict</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1, read from a PyTorch state_dict</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>the model takes %1 inputs; a checkpoint names none, so only the paper's 17 OpenFace intensities are understood: describe other inputs in a .aubsmodel manifest</source>
-        <translation type="unfinished" />
+        <source>the model takes %1 inputs; a checkpoint names none, so only the paper&apos;s 17 OpenFace intensities are understood: describe other inputs in a .aubsmodel manifest</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>JSON error at byte %1: %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>"format" must be "aubsmodel"</source>
-        <translation type="unfinished" />
+        <source>&quot;format&quot; must be &quot;aubsmodel&quot;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>only "version": 1 is understood</source>
-        <translation type="unfinished" />
+        <source>only &quot;version&quot;: 1 is understood</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>"architecture" %1 is not one of %2</source>
-        <translation type="unfinished" />
+        <source>&quot;architecture&quot; %1 is not one of %2</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>input.preprocessing %1 is not "moving_average" or "none"</source>
-        <translation type="unfinished" />
+        <source>input.preprocessing %1 is not &quot;moving_average&quot; or &quot;none&quot;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>input.window must be at least 1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>output.clamp supports only [0, 1]</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>"weights" must name the .pth checkpoint</source>
-        <translation type="unfinished" />
+        <source>&quot;weights&quot; must name the .pth checkpoint</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>output.clamp is only for LinearMap models (the paper's networks are not clamped)</source>
-        <translation type="unfinished" />
+        <source>output.clamp is only for LinearMap models (the paper&apos;s networks are not clamped)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>input.channels names %1 channels, the network takes %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>output.channels names %1 channels, the network gives %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>cannot open: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">開けません: %1</translation>
     </message>
     <message>
         <source>a manifest of %1 bytes is too large</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>(AU track)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>raw intensities</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1-frame trailing moving average with mean fill</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>predicted by %1 from %2; input: %3 AU intensities x %4, %5</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>the model needs channel %1, which the track lacks</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 is missing at frame %2 (time %3 s): the model needs every value</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 frames are fewer than the %2-frame moving average needs (use raw input)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 holds a %2, not a state_dict (a dict of tensors)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1: a state_dict key is a %2, not a string</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1: %2 is a %3, not a tensor</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>zip archive without &lt;archive&gt;/data.pkl: not a PyTorch checkpoint</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tensor %1 has dtype %2; float32 or float64 expected</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tensor %1: storage entry %2 is missing</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tensor %1: storage of %2 elements exceeds the 1 GiB limit</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tensor %1: storage entry %2 has %3 bytes, the pickle says %4 elements (%5 bytes)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tensor %1 has a negative dimension %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tensor %1 of shape %2 is too large</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tensor %1 of shape %2 has strides %3: only contiguous tensors are read</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tensor %1 of shape %2 at offset %3 reaches outside its storage of %4 elements</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 says %2; only little-endian checkpoints are read</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tensor %1: storage %2 is described with two different sizes</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lacks some of the model&apos;s inputs (%1)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::infer::Machine</name>
     <message>
         <source>%1, byte %2: %3</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>the pickle ends inside an opcode's argument</source>
-        <translation type="unfinished" />
+        <source>the pickle ends inside an opcode&apos;s argument</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>a GLOBAL name is not terminated</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>the pickle's stack grows beyond %1 values</source>
-        <translation type="unfinished" />
+        <source>the pickle&apos;s stack grows beyond %1 values</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>stack underflow</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>no MARK before this opcode</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>SETITEM(S) on a %1, not a dict</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>SETITEMS with an odd number of values</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>APPEND(S) on a %1, not a list</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>forbidden global %1: a state_dict needs only OrderedDict, tensor rebuilding and storage types; the checkpoint is not loaded</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tensor %1 is a %2, expected a tuple of ints</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tensor %1 holds a %2, expected ints</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>persistent id is not ('storage', torch.&lt;Type&gt;Storage, key, location, numel)</source>
-        <translation type="unfinished" />
+        <source>persistent id is not (&apos;storage&apos;, torch.&lt;Type&gt;Storage, key, location, numel)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>storage %1 has a negative size</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>REDUCE on a %1: only allow-listed globals can be called</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>REDUCE arguments are a %1, not a tuple</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>OrderedDict called with arguments</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>_rebuild_tensor_v2 arguments are not (storage, offset, size, stride, requires_grad, hooks)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>tensor size and stride have different lengths</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>_rebuild_parameter arguments are not (tensor, requires_grad, hooks)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 cannot be called</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>pickle protocol %1 is not supported (2 to 5 are)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>an integer of %1 bytes is too large</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>memo entry %1 was never stored</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>STACK_GLOBAL needs two strings</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>BUILD of a %1 with a %2 state: only a dict's metadata may be set</source>
-        <translation type="unfinished" />
+        <source>BUILD of a %1 with a %2 state: only a dict&apos;s metadata may be set</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>pickle opcode 0x%1%2 is not allowed in a state_dict</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>the pickle has no STOP opcode</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::infer::ModelInfo</name>
     <message>
         <source>%1 (%2) from %3</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::infer::ZipArchive</name>
     <message>
         <source>file not found</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">ファイルが見つかりません</translation>
     </message>
     <message>
         <source>not a zip archive (PyTorch checkpoints written by torch.save since PyTorch 1.6 are zip files; the older format is not read)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>unreadable zip directory entry</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>zip entry %1 is missing</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>zip entry %1 declares %2 bytes, more than the %3 allowed</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>zip entry %1 cannot be opened</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>zip entry %1 is truncated or larger than its declared %2 bytes</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>zip entry %1 fails its CRC check</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::metrics</name>
     <message>
-        <source>not an `aubs metrics --json` output (expected "tool": "aubs metrics" and a "recordings" array)</source>
-        <translation type="unfinished" />
+        <source>not an `aubs metrics --json` output (expected &quot;tool&quot;: &quot;aubs metrics&quot; and a &quot;recordings&quot; array)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>recordings[%1] has no "key"</source>
-        <translation type="unfinished" />
+        <source>recordings[%1] has no &quot;key&quot;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>empty file; expected the CSV header of `aubs metrics --out FILE.csv`</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>missing column '%1' (expected the header of `aubs metrics --out FILE.csv`)</source>
-        <translation type="unfinished" />
+        <source>missing column &apos;%1&apos; (expected the header of `aubs metrics --out FILE.csv`)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 fields, expected %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>'%1' is not a whole number (column %2)</source>
-        <translation type="unfinished" />
+        <source>&apos;%1&apos; is not a whole number (column %2)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>'%1' is not a number (column %2)</source>
-        <translation type="unfinished" />
+        <source>&apos;%1&apos; is not a number (column %2)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>cannot write: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">書き込めません: %1</translation>
     </message>
     <message>
         <source>prediction</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>frames</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>key</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>mean (%1 recordings)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>cannot open: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">開けません: %1</translation>
     </message>
     <message>
         <source>invalid JSON at byte %1: %2</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">%1 バイト目の JSON が不正です: %2</translation>
     </message>
     <message>
         <source>was computed with other settings than %1; shards must share every option</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>recording %1 (%2) is also in another input; were the same shard's outputs given twice?</source>
-        <translation type="unfinished" />
+        <source>recording %1 (%2) is also in another input; were the same shard&apos;s outputs given twice?</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>no such file or folder</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>not an `aubs compare-video --out FILE.json` output (expected "tool": "aubs compare-video" and "frames")</source>
-        <translation type="unfinished" />
+        <source>not an `aubs compare-video --out FILE.json` output (expected &quot;tool&quot;: &quot;aubs compare-video&quot; and &quot;frames&quot;)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>cannot be opened as a video</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>frame %1 is %2x%3 but %4's is %5x%6; render both at one size</source>
-        <translation type="unfinished" />
+        <source>frame %1 is %2x%3 but %4&apos;s is %5x%6; render both at one size</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>cannot be written as an MPEG-4 video</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>label (recordings)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::report</name>
     <message>
-        <source>no column '%1'; expected the lag table of `aubs lag --out` (max_lag, delay_ms, max_corr, ...)</source>
-        <translation type="unfinished" />
+        <source>no column &apos;%1&apos;; expected the lag table of `aubs lag --out` (max_lag, delay_ms, max_corr, ...)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected a number in column '%1'</source>
-        <translation type="unfinished" />
+        <source>expected a number in column &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Summary</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Prediction set</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Average</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Recordings</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">収録</translation>
     </message>
     <message>
         <source>Frames</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">フレーム</translation>
     </message>
     <message>
         <source>paper (per recording)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>frame-weighted</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Paper average: the mean over recordings, each counting once, as the paper reports it; brackets: %1% bootstrap interval over recordings (%2 resamples, seed %3). Frame-weighted: each recording weighs by its frames.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Per recording, over the flattened frames × 52 values: RMSE = sqrt(mean((p − t)²) + 1e-7) (the paper's RMSELoss), MAE = mean |p − t|, R² = 1 − Σ(t − p)² / Σ(t − mean t)² (torchmetrics R2Score on the flat vector, one pooled value), cosine similarity of the flat vectors; activation precision = #(p and t active) / #(p active), recall = #(p and t active) / #(t active), %1. Frames compared in %2 mode: %3.</source>
-        <translation type="unfinished" />
+        <source>Per recording, over the flattened frames × 52 values: RMSE = sqrt(mean((p − t)²) + 1e-7) (the paper&apos;s RMSELoss), MAE = mean |p − t|, R² = 1 − Σ(t − p)² / Σ(t − mean t)² (torchmetrics R2Score on the flat vector, one pooled value), cosine similarity of the flat vectors; activation precision = #(p and t active) / #(p active), recall = #(p and t active) / #(t active), %1. Frames compared in %2 mode: %3.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>active meaning above %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>active meaning not exactly zero, as the paper</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>by index, truncated to the shorter stream, as the paper</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>predictions interpolated linearly at ground-truth timestamps</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Per blend shape</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>RMSE per blend shape</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>RMSE (lower is better)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Mean over recordings of each shape's RMSE (its frames only).</source>
-        <translation type="unfinished" />
+        <source>Mean over recordings of each shape&apos;s RMSE (its frames only).</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>R² per blend shape</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>R² (higher is better; clipped at −1)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Shapes the ground truth never moves have no R² (no bar).</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Activation recall per blend shape</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>recall</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Share of the ground truth's active frames the prediction also activates.</source>
-        <translation type="unfinished" />
+        <source>Share of the ground truth&apos;s active frames the prediction also activates.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Blend shape</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">ブレンドシェイプ</translation>
     </message>
     <message>
         <source>Region</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>RMSE</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">RMSE</translation>
     </message>
     <message>
         <source>MAE</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">MAE</translation>
     </message>
     <message>
         <source>R²</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">R²</translation>
     </message>
     <message>
         <source>Pearson r</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">ピアソン r</translation>
     </message>
     <message>
         <source>Precision</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">適合率</translation>
     </message>
     <message>
         <source>Recall</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">再現率</translation>
     </message>
     <message>
         <source>Means over recordings of the per-shape scores; – where undefined (a shape that never moves or never activates).</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>no compared recording has this key</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Recording %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1: RMSE %2, R² %3, precision %4, recall %5 over %6 frames</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1. %2.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>The recording with the median RMSE of %1 (a typical take)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>The recording asked for</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>time (s, ground-truth clock)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>weight</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>ground truth</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">正解データ</translation>
     </message>
     <message>
         <source>Shapes shown: %1 (%2).</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>the four the ground truth moves most</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>as asked</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Absolute error |prediction − ground truth| of %1, every blend shape over time</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>|error|</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Rows in Live Link Face order (eyes, jaw, mouth, brows, cheeks, nose, tongue); colour scale to the largest error.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Key</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>By %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Lag between OpenFace and ARKit</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Quantity</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Mean</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Median</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Min</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Max</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>max_lag (frames)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>delay (s; the paper's delay_ms column)</source>
-        <translation type="unfinished" />
+        <source>delay (s; the paper&apos;s delay_ms column)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>max_corr</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 recordings from %2: lag of AU26_r against JawOpen by cross-correlation (au_bs_lagMeasure). Negative max_lag: the ARKit stream starts later.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Recordings per lag</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>recordings</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 frames</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Video comparison</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 against %2: %3 frames compared (%4 and %5 in the files), %6x%7. Mean SSIM %8 (grayscale, %9 window); mean PSNR %10 dB over %11 differing frames, %12 frames identical. PSNR uses peak 255 in double precision over the colour frames; the paper's notebook subtracted uint8 arrays, which wraps squared differences modulo 256 (its value is kept per frame in video.csv as psnr_paper_uint8).</source>
-        <translation type="unfinished" />
+        <source>%1 against %2: %3 frames compared (%4 and %5 in the files), %6x%7. Mean SSIM %8 (grayscale, %9 window); mean PSNR %10 dB over %11 differing frames, %12 frames identical. PSNR uses peak 255 in double precision over the colour frames; the paper&apos;s notebook subtracted uint8 arrays, which wraps squared differences modulo 256 (its value is kept per frame in video.csv as psnr_paper_uint8).</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>the notebook's 7×7 uniform</source>
-        <translation type="unfinished" />
+        <source>the notebook&apos;s 7×7 uniform</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>11×11 Gaussian</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>SSIM per frame</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>PSNR per frame (identical frames omitted)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>frame</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Frame %1, the lowest SSIM (%2)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Left: %1; middle: %2; right: the SSIM map (dark = different) with regions over 40 px boxed, as the notebook draws them.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Problem</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">問題</translation>
     </message>
     <message>
         <source>File</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">ファイル</translation>
     </message>
     <message>
         <source>ground truth without prediction</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 prediction without ground truth</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>name does not match the key pattern</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>key found twice</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>could not be read or compared</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Files left out</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Provenance</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Created %1 by aubs %2. Command: %3</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Settings: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Role</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Bytes</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 input files.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>cannot write: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished">書き込めません: %1</translation>
     </message>
     <message>
         <source>%1 recordings, prediction sets %2, %3 mode · aubs %4 · %5</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>lag table</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>video</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>No recording could be compared: see the files left out below.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>cannot create the folder</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>cannot be read for its hash: %1</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>read error while hashing</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Per annotation label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMSE per label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean over the recordings that have the label of the RMSE over that label&apos;s frames.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation type="unfinished">ラベル</translation>
+    </message>
+    <message>
+        <source>Each label&apos;s frames scored on their own (pooled over its intervals within a recording), then averaged over recordings as the paper does.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coding agreement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>AU / label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kappa</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>precision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>F1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>events (reference / other)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>matched</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean |onset| s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean |offset| s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 against %2 over %3 frames%4 (%5). Cohen&apos;s kappa frame by frame; precision and recall take the first as the reference; events matched one to one by overlap.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, %1 OpenFace frames without tracking left out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>agreement</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::studio::Demo</name>
     <message>
-        <source>&lt;p&gt;&lt;b&gt;This demo combines recordings that are not of the same take.&lt;/b&gt; No public recording has both a face video and an ARKit capture of the same performance, so the tracks do not correspond frame by frame: the demo shows how the studio works, not how well a model performs.&lt;/p&gt;&lt;ul&gt;&lt;li&gt;&lt;b&gt;Ground truth&lt;/b&gt;: a real iPhone ARKit capture made with Epic's Live Link Face (S07-001.csv, from alexdjulin/LiveLinkFace-CSV-Retarget-For-Motionbuilder, MIT licence, © 2021 Alexandre Donciu-Julin).&lt;/li&gt;&lt;li&gt;&lt;b&gt;Video&lt;/b&gt;: a face video by Wolfgang Langer on Pexels (Pexels licence), as shipped in the py-feat test data (cosanlab/py-feat, MIT licence).&lt;/li&gt;&lt;li&gt;&lt;b&gt;AU input&lt;/b&gt;: a real OpenFace 2.0 output (OpenFace_Test.csv, py-feat test data, MIT licence, © 2022 py-feat authors), from yet another video.&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;Details: resources/demo/NOTICE.md.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;&lt;b&gt;このデモは、同じテイクではない録画を組み合わせたものです。&lt;/b&gt;同じ演技の顔動画と ARKit キャプチャの両方を含む公開録画は存在しないため、各トラックはフレーム単位では対応していません。このデモはスタジオの使い方を示すもので、モデルの性能を示すものではありません。&lt;/p&gt;&lt;ul&gt;&lt;li&gt;&lt;b&gt;正解データ&lt;/b&gt;: Epic の Live Link Face で撮影した実際の iPhone ARKit キャプチャ（S07-001.csv、alexdjulin/LiveLinkFace-CSV-Retarget-For-Motionbuilder より、MIT ライセンス、© 2021 Alexandre Donciu-Julin）。&lt;/li&gt;&lt;li&gt;&lt;b&gt;動画&lt;/b&gt;: Pexels の Wolfgang Langer による顔の動画（Pexels ライセンス）。py-feat のテストデータ（cosanlab/py-feat、MIT ライセンス）に含まれるもの。&lt;/li&gt;&lt;li&gt;&lt;b&gt;AU 入力&lt;/b&gt;: 実際の OpenFace 2.0 の出力（OpenFace_Test.csv、py-feat のテストデータ、MIT ライセンス、© 2022 py-feat authors）。さらに別の動画から得たもの。&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;詳細: resources/demo/NOTICE.md&lt;/p&gt;</translation>
+        <source>&lt;p&gt;&lt;b&gt;This demo combines recordings that are not of the same take.&lt;/b&gt; No public recording has both a face video and an ARKit capture of the same performance, so the tracks do not correspond frame by frame: the demo shows how the studio works, not how well a model performs.&lt;/p&gt;&lt;ul&gt;&lt;li&gt;&lt;b&gt;Ground truth&lt;/b&gt;: a real iPhone ARKit capture made with Epic&apos;s Live Link Face (S07-001.csv, from alexdjulin/LiveLinkFace-CSV-Retarget-For-Motionbuilder, MIT licence, © 2021 Alexandre Donciu-Julin).&lt;/li&gt;&lt;li&gt;&lt;b&gt;Video&lt;/b&gt;: a face video by Wolfgang Langer on Pexels (Pexels licence), as shipped in the py-feat test data (cosanlab/py-feat, MIT licence).&lt;/li&gt;&lt;li&gt;&lt;b&gt;AU input&lt;/b&gt;: a real OpenFace 2.0 output (OpenFace_Test.csv, py-feat test data, MIT licence, © 2022 py-feat authors), from yet another video.&lt;/li&gt;&lt;li&gt;&lt;b&gt;Prediction&lt;/b&gt;: this project&apos;s FACS-to-ARKit baseline model run on that OpenFace output (aubs infer --model baseline).&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;Details: resources/demo/NOTICE.md.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::studio::ExportReportDialog</name>
+    <message>
+        <source>The current recording</source>
+        <translation>現在の収録</translation>
+    </message>
+    <message>
+        <source>The data set of the dataset panel</source>
+        <translation>データセットパネルのデータセット</translation>
+    </message>
+    <message>
+        <source>Also write the PDF</source>
+        <translation>PDF も書き出す</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>書き出し</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
+    </message>
+    <message>
+        <source>Open report</source>
+        <translation>レポートを開く</translation>
+    </message>
+    <message>
+        <source>Export report</source>
+        <translation>レポートの書き出し</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>参照…</translation>
+    </message>
+    <message>
+        <source>Open a data set in the dataset panel first.</source>
+        <translation>先にデータセットパネルでデータセットを開いてください。</translation>
+    </message>
+    <message>
+        <source>Paper: frames by index</source>
+        <translation>論文: フレーム番号で対応付け</translation>
+    </message>
+    <message>
+        <source>Time: predictions interpolated at ground-truth times</source>
+        <translation>時間: 予測を正解データの時刻で補間</translation>
+    </message>
+    <message>
+        <source>Shapes whose curves the report plots; none checked: the four the ground truth moves most.</source>
+        <translation>レポートにカーブを描くシェイプ。何も選ばなければ正解データで最もよく動く 4 つ。</translation>
+    </message>
+    <message>
+        <source>Output (HTML):</source>
+        <translation>出力 (HTML):</translation>
+    </message>
+    <message>
+        <source>Title:</source>
+        <translation>タイトル:</translation>
+    </message>
+    <message>
+        <source>Report on:</source>
+        <translation>対象:</translation>
+    </message>
+    <message>
+        <source>Mode:</source>
+        <translation>モード:</translation>
+    </message>
+    <message>
+        <source>Shapes to plot:</source>
+        <translation>描くシェイプ:</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>キャンセルしています…</translation>
+    </message>
+    <message>
+        <source>Choose where to write the report.</source>
+        <translation>レポートの書き出し先を選んでください。</translation>
+    </message>
+    <message>
+        <source>(File &gt; Export report)</source>
+        <translation>（ファイル &gt; レポートの書き出し）</translation>
+    </message>
+    <message>
+        <source>Computing the metrics and writing the report…</source>
+        <translation>指標を計算してレポートを書いています…</translation>
+    </message>
+    <message>
+        <source>Cancelled: nothing was written.</source>
+        <translation>キャンセルしました: 何も書き出していません。</translation>
+    </message>
+    <message>
+        <source>The report could not be written: %1</source>
+        <translation>レポートを書き出せませんでした: %1</translation>
+    </message>
+    <message>
+        <source>Wrote %1.</source>
+        <translation>%1 を書き出しました。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) could not be read (listed in the report).</source>
+        <translation>
+            <numerusform>%n 個のファイルを読み込めませんでした（レポートに記載）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>HTML report (*.html)</source>
+        <translation>HTML レポート (*.html)</translation>
     </message>
 </context>
 <context>
@@ -2352,7 +3271,9 @@
     </message>
     <message numerus="yes">
         <source>%n problem(s):</source>
-        <translation><numerusform>%n 件の問題:</numerusform></translation>
+        <translation>
+            <numerusform>%n 件の問題:</numerusform>
+        </translation>
     </message>
     <message>
         <source>Cannot open</source>
@@ -2364,7 +3285,9 @@
     </message>
     <message numerus="yes">
         <source>Add %n file(s)</source>
-        <translation><numerusform>%n 個のファイルを追加</numerusform></translation>
+        <translation>
+            <numerusform>%n 個のファイルを追加</numerusform>
+        </translation>
     </message>
     <message>
         <source>Some files could not be opened</source>
@@ -2379,8 +3302,10 @@
         <translation>見つからないファイル</translation>
     </message>
     <message numerus="yes">
-        <source>%n file(s) of this project could not be read. The tracks are kept (marked "missing" in the timeline) and saving keeps them; locate the files now or later with a right-click on the track.</source>
-        <translation><numerusform>このプロジェクトの %n 個のファイルを読み込めませんでした。トラックは残され（タイムラインに「見つかりません」と表示）、保存しても失われません。今すぐ、または後でトラックを右クリックしてファイルの場所を指定してください。</numerusform></translation>
+        <source>%n file(s) of this project could not be read. The tracks are kept (marked &quot;missing&quot; in the timeline) and saving keeps them; locate the files now or later with a right-click on the track.</source>
+        <translation>
+            <numerusform>このプロジェクトの %n 個のファイルを読み込めませんでした。トラックは残され（タイムラインに「見つかりません」と表示）、保存しても失われません。今すぐ、または後でトラックを右クリックしてファイルの場所を指定してください。</numerusform>
+        </translation>
     </message>
     <message>
         <source>Locate files…</source>
@@ -2440,7 +3365,9 @@
     </message>
     <message numerus="yes">
         <source>The studio did not close normally. Recover the unsaved changes to %1 (%n track(s), saved %2)?</source>
-        <translation><numerusform>スタジオは正常に終了しませんでした。%1 への未保存の変更（トラック %n 個、%2 に自動保存）を復元しますか？</numerusform></translation>
+        <translation>
+            <numerusform>スタジオは正常に終了しませんでした。%1 への未保存の変更（トラック %n 個、%2 に自動保存）を復元しますか？</numerusform>
+        </translation>
     </message>
     <message>
         <source>Recovered changes</source>
@@ -2489,474 +3416,21 @@
         <source>Dataset</source>
         <translation>データセット</translation>
     </message>
-</context>
-<context>
-    <name>aubs::DatasetModel</name>
     <message>
-        <source>Participant</source>
-        <translation>参加者</translation>
+        <source>Annotations</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Volume</source>
-        <translation>音量</translation>
+        <source>Model</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Script</source>
-        <translation>スクリプト</translation>
+        <source>Avatar</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Prediction</source>
-        <translation>予測</translation>
-    </message>
-    <message>
-        <source>Frames</source>
-        <translation>フレーム</translation>
-    </message>
-</context>
-<context>
-    <name>aubs::DatasetPanel</name>
-    <message>
-        <source>All participants</source>
-        <translation>すべての参加者</translation>
-    </message>
-    <message>
-        <source>All volumes</source>
-        <translation>すべての音量</translation>
-    </message>
-    <message>
-        <source>All scripts</source>
-        <translation>すべてのスクリプト</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>キャンセル</translation>
-    </message>
-    <message>
-        <source>Open folder…</source>
-        <translation>フォルダーを開く…</translation>
-    </message>
-    <message>
-        <source>A folder holding the ground-truth folder and prediction folders (files named _pred_&lt;key&gt;)</source>
-        <translation>正解データのフォルダーと予測のフォルダー（ファイル名 _pred_&lt;key&gt;）を含むフォルダー</translation>
-    </message>
-    <message>
-        <source>Ground truth…</source>
-        <translation>正解データ…</translation>
-    </message>
-    <message>
-        <source>Add predictions…</source>
-        <translation>予測を追加…</translation>
-    </message>
-    <message>
-        <source>Reload</source>
-        <translation>再読み込み</translation>
-    </message>
-    <message>
-        <source>Paper mode</source>
-        <translation>論文モード</translation>
-    </message>
-    <message>
-        <source>Time mode</source>
-        <translation>時間モード</translation>
-    </message>
-    <message>
-        <source>Paper: frames by index, truncated to the shorter file. Time: predictions interpolated at the ground truth's times.</source>
-        <translation>論文: フレームを番号で対応付け、短い方のファイルに合わせて切り詰めます。時間: 予測を正解データの時刻で補間します。</translation>
-    </message>
-    <message>
-        <source>Filter by key or prediction…</source>
-        <translation>キーまたは予測で絞り込み…</translation>
-    </message>
-    <message>
-        <source>Double-click a recording to open it in the studio.</source>
-        <translation>収録をダブルクリックするとスタジオで開きます。</translation>
-    </message>
-    <message>
-        <source>File</source>
-        <translation>ファイル</translation>
-    </message>
-    <message>
-        <source>Problem</source>
-        <translation>問題</translation>
-    </message>
-    <message>
-        <source>Recordings</source>
-        <translation>収録</translation>
-    </message>
-    <message>
-        <source>Per label</source>
-        <translation>ラベル別</translation>
-    </message>
-    <message>
-        <source>Problems</source>
-        <translation>問題</translation>
-    </message>
-    <message>
-        <source>Scored %1 of %2 recordings…</source>
-        <translation>%2 件中 %1 件の収録を評価しました…</translation>
-    </message>
-    <message>
-        <source>Cancelling…</source>
-        <translation>キャンセルしています…</translation>
-    </message>
-    <message>
-        <source>Choose the ground-truth folder.</source>
-        <translation>正解データのフォルダーを選んでください。</translation>
-    </message>
-    <message>
-        <source>Add a prediction folder.</source>
-        <translation>予測のフォルダーを追加してください。</translation>
-    </message>
-    <message>
-        <source>Finding and pairing files…</source>
-        <translation>ファイルを探して対応付けています…</translation>
-    </message>
-    <message>
-        <source>Could not open</source>
-        <translation>開けませんでした</translation>
-    </message>
-    <message>
-        <source>Ground truth without prediction</source>
-        <translation>予測のない正解データ</translation>
-    </message>
-    <message>
-        <source>%1: predictions without ground truth</source>
-        <translation>%1: 正解データのない予測</translation>
-    </message>
-    <message>
-        <source>Names the key pattern does not match</source>
-        <translation>キーのパターンに一致しない名前</translation>
-    </message>
-    <message>
-        <source>Keys found twice</source>
-        <translation>重複したキー</translation>
-    </message>
-    <message>
-        <source>Could not be read</source>
-        <translation>読み込めなかったファイル</translation>
-    </message>
-    <message numerus="yes">
-        <source>, %n file(s) could not be read</source>
-        <translation><numerusform>、%n 個のファイルを読み込めませんでした</numerusform></translation>
-    </message>
-    <message>
-        <source>Cancelled: %1 of %2 recordings scored%3.</source>
-        <translation>キャンセルしました: %2 件中 %1 件の収録を評価済み%3。</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n recording(s) paired, scored in %1 s%2.</source>
-        <translation><numerusform>%n 件の収録を対応付け、%1 秒で評価しました%2。</numerusform></translation>
-    </message>
-    <message>
-        <source>Nothing loaded: see Problems.</source>
-        <translation>何も読み込まれませんでした: 「問題」を見てください。</translation>
-    </message>
-    <message>
-        <source>Problems (%1)</source>
-        <translation>問題 (%1)</translation>
-    </message>
-    <message numerus="yes">
-        <source>%1, mean of %n shown recording(s): %2</source>
-        <translation><numerusform>%1、表示中の %n 件の収録の平均: %2</numerusform></translation>
-    </message>
-    <message>
-        <source>No data set: open a folder, or choose the ground truth and prediction folders.</source>
-        <translation>データセットがありません: フォルダーを開くか、正解データと予測のフォルダーを選んでください。</translation>
-    </message>
-    <message>
-        <source>Folder: %1</source>
-        <translation>フォルダー: %1</translation>
-    </message>
-    <message>
-        <source>Ground truth: %1
-Predictions: %2</source>
-        <translation>正解データ: %1
-予測: %2</translation>
-    </message>
-    <message>
-        <source>none yet</source>
-        <translation>まだありません</translation>
-    </message>
-    <message>
-        <source>ground truth</source>
-        <translation>正解データ</translation>
-    </message>
-    <message>
-        <source>Could not be opened</source>
-        <translation>開けなかった収録</translation>
-    </message>
-    <message>
-        <source>Open a data set folder</source>
-        <translation>データセットのフォルダーを開く</translation>
-    </message>
-    <message>
-        <source>Ground-truth folder</source>
-        <translation>正解データのフォルダー</translation>
-    </message>
-    <message>
-        <source>Prediction folder</source>
-        <translation>予測のフォルダー</translation>
-    </message>
-</context>
-<context>
-    <name>aubs::DatasetSources</name>
-    <message>
-        <source>no such folder</source>
-        <translation>フォルダーがありません</translation>
-    </message>
-    <message>
-        <source>expected one ground-truth folder and prediction folders (files named _pred_&lt;key&gt;) beside it; found %1 ground-truth and %2 prediction folders. Choose the folders one by one instead.</source>
-        <translation>正解データのフォルダー 1 つと、その横に予測のフォルダー（ファイル名 _pred_&lt;key&gt;）が必要です。正解データのフォルダーが %1 個、予測のフォルダーが %2 個見つかりました。フォルダーを 1 つずつ選んでください。</translation>
-    </message>
-</context>
-<context>
-    <name>aubs::LabelMetricsModel</name>
-    <message>
-        <source>Prediction</source>
-        <translation>予測</translation>
-    </message>
-    <message>
-        <source>Tier</source>
-        <translation>階層</translation>
-    </message>
-    <message>
-        <source>Label</source>
-        <translation>ラベル</translation>
-    </message>
-    <message>
-        <source>Recordings</source>
-        <translation>収録</translation>
-    </message>
-    <message>
-        <source>Frames</source>
-        <translation>フレーム</translation>
-    </message>
-</context>
-<context>
-    <name>aubs::MetricHeader</name>
-    <message>
-        <source>RMSE</source>
-        <translation>RMSE</translation>
-    </message>
-    <message>
-        <source>MAE</source>
-        <translation>MAE</translation>
-    </message>
-    <message>
-        <source>R²</source>
-        <translation>R²</translation>
-    </message>
-    <message>
-        <source>Cosine</source>
-        <translation>コサイン</translation>
-    </message>
-    <message>
-        <source>Precision</source>
-        <translation>適合率</translation>
-    </message>
-    <message>
-        <source>Recall</source>
-        <translation>再現率</translation>
-    </message>
-</context>
-<context>
-    <name>aubs::MetricsPanel</name>
-    <message>
-        <source>Paper: frames by index</source>
-        <translation>論文: フレーム番号で対応付け</translation>
-    </message>
-    <message>
-        <source>Time: on the clock, offsets applied</source>
-        <translation>時間: 時計上で、オフセットを適用</translation>
-    </message>
-    <message>
-        <source>Paper mode pairs frames by index and truncates to the shorter track, as the paper's code; time mode interpolates each prediction at the ground truth's times.</source>
-        <translation>論文モードは論文のコードと同じくフレームを番号で対応付け、短い方のトラックに合わせて切り詰めます。時間モードは各予測を正解データの時刻で補間します。</translation>
-    </message>
-    <message>
-        <source>only inside</source>
-        <translation>内側のみ</translation>
-    </message>
-    <message>
-        <source>everywhere except</source>
-        <translation>以外のすべて</translation>
-    </message>
-    <message>
-        <source>Score only where a tier (or one of its labels) holds, or everywhere except there.</source>
-        <translation>階層（またはそのラベル）の区間だけ、またはそれ以外のすべてで評価します。</translation>
-    </message>
-    <message>
-        <source>Mode:</source>
-        <translation>モード:</translation>
-    </message>
-    <message>
-        <source>Annotations:</source>
-        <translation>アノテーション:</translation>
-    </message>
-    <message>
-        <source>Prediction</source>
-        <translation>予測</translation>
-    </message>
-    <message>
-        <source>Frames</source>
-        <translation>フレーム</translation>
-    </message>
-    <message>
-        <source>The paper's recording-level metrics over all frames and shapes pooled.</source>
-        <translation>全フレーム・全シェイプをまとめた論文の収録単位の指標。</translation>
-    </message>
-    <message>
-        <source>Computing…</source>
-        <translation>計算しています…</translation>
-    </message>
-    <message>
-        <source>Scored outside %1.</source>
-        <translation>%1 の外側で評価しました。</translation>
-    </message>
-    <message>
-        <source>Scored inside %1.</source>
-        <translation>%1 の内側で評価しました。</translation>
-    </message>
-    <message>
-        <source>(none: the whole recording)</source>
-        <translation>（なし: 収録全体）</translation>
-    </message>
-</context>
-<context>
-    <name>aubs::RecordingEvaluation</name>
-    <message>
-        <source>No ground-truth track: add one (or set a track's role to ground truth).</source>
-        <translation>正解データのトラックがありません: 追加するか、トラックの役割を正解データにしてください。</translation>
-    </message>
-    <message>
-        <source>No prediction track to compare with the ground truth.</source>
-        <translation>正解データと比べる予測のトラックがありません。</translation>
-    </message>
-    <message>
-        <source>The annotation selection leaves no time to score.</source>
-        <translation>選んだアノテーションでは評価する時間が残りません。</translation>
-    </message>
-</context>
-<context>
-    <name>aubs::ShapeMetricsModel</name>
-    <message>
-        <source>Blend shape</source>
-        <translation>ブレンドシェイプ</translation>
-    </message>
-    <message>
-        <source>Prediction</source>
-        <translation>予測</translation>
-    </message>
-    <message>
-        <source>Pearson r</source>
-        <translation>ピアソン r</translation>
-    </message>
-</context>
-<context>
-    <name>aubs::studio::ExportReportDialog</name>
-    <message>
-        <source>The current recording</source>
-        <translation>現在の収録</translation>
-    </message>
-    <message>
-        <source>The data set of the dataset panel</source>
-        <translation>データセットパネルのデータセット</translation>
-    </message>
-    <message>
-        <source>Also write the PDF</source>
-        <translation>PDF も書き出す</translation>
-    </message>
-    <message>
-        <source>Export</source>
-        <translation>書き出し</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>キャンセル</translation>
-    </message>
-    <message>
-        <source>Open report</source>
-        <translation>レポートを開く</translation>
-    </message>
-    <message>
-        <source>Export report</source>
-        <translation>レポートの書き出し</translation>
-    </message>
-    <message>
-        <source>Browse…</source>
-        <translation>参照…</translation>
-    </message>
-    <message>
-        <source>Open a data set in the dataset panel first.</source>
-        <translation>先にデータセットパネルでデータセットを開いてください。</translation>
-    </message>
-    <message>
-        <source>Paper: frames by index</source>
-        <translation>論文: フレーム番号で対応付け</translation>
-    </message>
-    <message>
-        <source>Time: predictions interpolated at ground-truth times</source>
-        <translation>時間: 予測を正解データの時刻で補間</translation>
-    </message>
-    <message>
-        <source>Shapes whose curves the report plots; none checked: the four the ground truth moves most.</source>
-        <translation>レポートにカーブを描くシェイプ。何も選ばなければ正解データで最もよく動く 4 つ。</translation>
-    </message>
-    <message>
-        <source>Output (HTML):</source>
-        <translation>出力 (HTML):</translation>
-    </message>
-    <message>
-        <source>Title:</source>
-        <translation>タイトル:</translation>
-    </message>
-    <message>
-        <source>Report on:</source>
-        <translation>対象:</translation>
-    </message>
-    <message>
-        <source>Mode:</source>
-        <translation>モード:</translation>
-    </message>
-    <message>
-        <source>Shapes to plot:</source>
-        <translation>描くシェイプ:</translation>
-    </message>
-    <message>
-        <source>Cancelling…</source>
-        <translation>キャンセルしています…</translation>
-    </message>
-    <message>
-        <source>Choose where to write the report.</source>
-        <translation>レポートの書き出し先を選んでください。</translation>
-    </message>
-    <message>
-        <source>(File &gt; Export report)</source>
-        <translation>（ファイル &gt; レポートの書き出し）</translation>
-    </message>
-    <message>
-        <source>Computing the metrics and writing the report…</source>
-        <translation>指標を計算してレポートを書いています…</translation>
-    </message>
-    <message>
-        <source>Cancelled: nothing was written.</source>
-        <translation>キャンセルしました: 何も書き出していません。</translation>
-    </message>
-    <message>
-        <source>The report could not be written: %1</source>
-        <translation>レポートを書き出せませんでした: %1</translation>
-    </message>
-    <message>
-        <source>Wrote %1.</source>
-        <translation>%1 を書き出しました。</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n file(s) could not be read (listed in the report).</source>
-        <translation><numerusform>%n 個のファイルを読み込めませんでした（レポートに記載）。</numerusform></translation>
-    </message>
-    <message>
-        <source>HTML report (*.html)</source>
-        <translation>HTML レポート (*.html)</translation>
+        <source>Lag</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2970,8 +3444,19 @@ Predictions: %2</source>
         <translation>収録には正解データのトラックと少なくとも 1 つの予測のトラックが必要です。</translation>
     </message>
     <message>
-        <source>The track "%1" has no file on disk (save it first): the report reads the files.</source>
+        <source>The track &quot;%1&quot; has no file on disk (save it first): the report reads the files.</source>
         <translation>トラック「%1」にはディスク上のファイルがありません（先に保存してください）: レポートはファイルを読みます。</translation>
+    </message>
+</context>
+<context>
+    <name>cv</name>
+    <message>
+        <source>no such file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot be opened as a video</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>
