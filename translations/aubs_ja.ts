@@ -524,213 +524,213 @@
     <name>aubs::AgreementView</name>
     <message>
         <source>OpenFace intensity (0-5) from which an AU counts as present</source>
-        <translation type="unfinished"></translation>
+        <translation>AU が出現しているとみなす OpenFace の強度（0～5）のしきい値</translation>
     </message>
     <message>
         <source>Coding:</source>
-        <translation type="unfinished"></translation>
+        <translation>コーディング:</translation>
     </message>
     <message>
         <source>against</source>
-        <translation type="unfinished"></translation>
+        <translation>比較対象:</translation>
     </message>
     <message>
         <source>threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>しきい値</translation>
     </message>
     <message>
         <source>The coding tier taken as the reference (precision and recall count against it)</source>
-        <translation type="unfinished"></translation>
+        <translation>基準とするコーディングのティア（適合率と再現率はこれを基準に数えます）</translation>
     </message>
     <message>
         <source>An OpenFace track (AU presence, or intensity at the threshold) or a second coder&apos;s tier</source>
-        <translation type="unfinished"></translation>
+        <translation>OpenFace のトラック（AU の有無、またはしきい値での強度）、または 2 人目のコーダーのティア</translation>
     </message>
     <message>
         <source>AU / label</source>
-        <translation type="unfinished"></translation>
+        <translation>AU / ラベル</translation>
     </message>
     <message>
         <source>kappa</source>
-        <translation type="unfinished"></translation>
+        <translation>カッパ</translation>
     </message>
     <message>
         <source>precision</source>
-        <translation type="unfinished"></translation>
+        <translation>適合率</translation>
     </message>
     <message>
         <source>recall</source>
-        <translation type="unfinished"></translation>
+        <translation>再現率</translation>
     </message>
     <message>
         <source>F1</source>
-        <translation type="unfinished"></translation>
+        <translation>F1</translation>
     </message>
     <message>
         <source>events ref.</source>
-        <translation type="unfinished"></translation>
+        <translation>イベント（基準）</translation>
     </message>
     <message>
         <source>events other</source>
-        <translation type="unfinished"></translation>
+        <translation>イベント（比較）</translation>
     </message>
     <message>
         <source>matched</source>
-        <translation type="unfinished"></translation>
+        <translation>一致</translation>
     </message>
     <message>
         <source>|onset| s</source>
-        <translation type="unfinished"></translation>
+        <translation>|オンセット| s</translation>
     </message>
     <message>
         <source>|offset| s</source>
-        <translation type="unfinished"></translation>
+        <translation>|オフセット| s</translation>
     </message>
     <message>
         <source>%1: OpenFace presence (AUxx_c)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: OpenFace の有無 (AUxx_c)</translation>
     </message>
     <message>
         <source>%1: OpenFace intensity (AUxx_r ≥ threshold)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: OpenFace の強度 (AUxx_r ≥ しきい値)</translation>
     </message>
     <message>
         <source>tier %1 (second coder)</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア %1（2 人目のコーダー）</translation>
     </message>
     <message>
         <source>Add a coding tier (e.g. New FACS tier) to compare.</source>
-        <translation type="unfinished"></translation>
+        <translation>比較するにはコーディングのティアを追加してください（例: 新しい FACS ティア）。</translation>
     </message>
     <message>
         <source>Nothing to compare with: load an OpenFace CSV or add a second tier.</source>
-        <translation type="unfinished"></translation>
+        <translation>比較対象がありません: OpenFace の CSV を読み込むか、2 つ目のティアを追加してください。</translation>
     </message>
     <message>
         <source>The compared tier no longer exists.</source>
-        <translation type="unfinished"></translation>
+        <translation>比較していたティアはもう存在しません。</translation>
     </message>
     <message>
         <source>%1 frames compared</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 フレームを比較</translation>
     </message>
     <message>
         <source>, %1 OpenFace frames left out (tracking failed)</source>
-        <translation type="unfinished"></translation>
+        <translation>、OpenFace の %1 フレームを除外（トラッキング失敗）</translation>
     </message>
     <message>
         <source>. Kappa: Cohen&apos;s, frame by frame; precision and recall take the coding as truth; onset/offset: mean error of matched events.</source>
-        <translation type="unfinished"></translation>
+        <translation>。カッパ: Cohen のカッパ係数（フレームごと）。適合率と再現率はコーディングを正解とみなします。オンセット / オフセット: 一致したイベントの平均誤差。</translation>
     </message>
 </context>
 <context>
     <name>aubs::AnnotationList</name>
     <message>
         <source>Search tiers, labels and text</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア、ラベル、テキストを検索</translation>
     </message>
 </context>
 <context>
     <name>aubs::AnnotationPanel</name>
     <message>
         <source>New tier</source>
-        <translation type="unfinished"></translation>
+        <translation>新しいティア</translation>
     </message>
     <message>
         <source>Tier name:</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア名:</translation>
     </message>
     <message>
         <source>New point tier</source>
-        <translation type="unfinished"></translation>
+        <translation>新しいポイントティア</translation>
     </message>
     <message>
         <source>New FACS tier</source>
-        <translation type="unfinished"></translation>
+        <translation>新しい FACS ティア</translation>
     </message>
     <message>
         <source>Coder or tier name:</source>
-        <translation type="unfinished"></translation>
+        <translation>コーダー名またはティア名:</translation>
     </message>
     <message>
         <source>FACS</source>
-        <translation type="unfinished"></translation>
+        <translation>FACS</translation>
     </message>
     <message>
         <source>Label: </source>
-        <translation type="unfinished"></translation>
+        <translation>ラベル: </translation>
     </message>
     <message>
         <source>The label new annotations get (drag in a row, or Enter to start and end one while playing). A vocabulary entry&apos;s key does the same with its label.</source>
-        <translation type="unfinished"></translation>
+        <translation>新しいアノテーションに付くラベル（行内をドラッグするか、再生中に Enter で開始・終了）。語彙の項目のキーを押すと、その項目のラベルで同じことができます。</translation>
     </message>
     <message>
         <source>Import ELAN…</source>
-        <translation type="unfinished"></translation>
+        <translation>ELAN をインポート…</translation>
     </message>
     <message>
         <source>Import ELAN file</source>
-        <translation type="unfinished"></translation>
+        <translation>ELAN ファイルのインポート</translation>
     </message>
     <message>
         <source>ELAN files (*.eaf)</source>
-        <translation type="unfinished"></translation>
+        <translation>ELAN ファイル (*.eaf)</translation>
     </message>
     <message>
         <source>Export ELAN…</source>
-        <translation type="unfinished"></translation>
+        <translation>ELAN をエクスポート…</translation>
     </message>
     <message>
         <source>Export ELAN file</source>
-        <translation type="unfinished"></translation>
+        <translation>ELAN ファイルのエクスポート</translation>
     </message>
     <message>
         <source>Export table…</source>
-        <translation type="unfinished"></translation>
+        <translation>表をエクスポート…</translation>
     </message>
     <message>
         <source>Export annotations as a table</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーションを表としてエクスポート</translation>
     </message>
     <message>
         <source>Tab-delimited text (*.txt *.tsv);;CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>タブ区切りテキスト (*.txt *.tsv);;CSV (*.csv)</translation>
     </message>
     <message>
         <source>%1 (key %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1（キー %2）</translation>
     </message>
     <message>
         <source>New FACS tier %1</source>
-        <translation type="unfinished"></translation>
+        <translation>新しい FACS ティア %1</translation>
     </message>
     <message>
         <source>Imported %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 をインポートしました。</translation>
     </message>
     <message>
         <source>Imported %1. %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 をインポートしました。%2</translation>
     </message>
     <message>
         <source>Exported %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 をエクスポートしました。</translation>
     </message>
     <message>
         <source>Exported %1. %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 をエクスポートしました。%2</translation>
     </message>
     <message>
         <source>Cannot write %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 を書き込めません: %2</translation>
     </message>
     <message>
         <source>List</source>
-        <translation type="unfinished"></translation>
+        <translation>一覧</translation>
     </message>
     <message>
         <source>Agreement</source>
-        <translation type="unfinished"></translation>
+        <translation>一致度</translation>
     </message>
 </context>
 <context>
@@ -741,15 +741,15 @@
     </message>
     <message>
         <source>Start (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>開始 (s)</translation>
     </message>
     <message>
         <source>End (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>終了 (s)</translation>
     </message>
     <message>
         <source>Duration (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>長さ (s)</translation>
     </message>
     <message>
         <source>Label</source>
@@ -757,60 +757,60 @@
     </message>
     <message>
         <source>Text</source>
-        <translation type="unfinished"></translation>
+        <translation>テキスト</translation>
     </message>
 </context>
 <context>
     <name>aubs::AnnotationTracksView</name>
     <message>
         <source>No annotation tiers: add one with the toolbar, or import an ELAN file.</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーションのティアがありません: ツールバーで追加するか、ELAN ファイルをインポートしてください。</translation>
     </message>
     <message>
         <source>FACS</source>
-        <translation type="unfinished"></translation>
+        <translation>FACS</translation>
     </message>
     <message>
         <source>points</source>
-        <translation type="unfinished"></translation>
+        <translation>ポイント</translation>
     </message>
 </context>
 <context>
     <name>aubs::AvatarPanel</name>
     <message>
         <source>Front</source>
-        <translation type="unfinished"></translation>
+        <translation>正面</translation>
     </message>
     <message>
         <source>Three-quarter</source>
-        <translation type="unfinished"></translation>
+        <translation>斜め前</translation>
     </message>
     <message>
         <source>Profile</source>
-        <translation type="unfinished"></translation>
+        <translation>横顔</translation>
     </message>
     <message>
         <source>Side by side</source>
-        <translation type="unfinished"></translation>
+        <translation>並べて表示</translation>
     </message>
     <message>
         <source>Error overlay</source>
-        <translation type="unfinished"></translation>
+        <translation>誤差の重ね表示</translation>
     </message>
     <message>
         <source>Each prediction coloured by its per-vertex distance from the ground truth (blue 0, red the largest)</source>
-        <translation type="unfinished"></translation>
+        <translation>各予測を正解データとの頂点ごとの距離で色分け（青が 0、赤が最大）</translation>
     </message>
     <message>
         <source>This avatar has no %1</source>
-        <translation type="unfinished"></translation>
+        <translation>このアバターには %1 がありません</translation>
     </message>
 </context>
 <context>
     <name>aubs::AvatarView</name>
     <message>
         <source>%1: error vs %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 との誤差</translation>
     </message>
 </context>
 <context>
@@ -1158,39 +1158,39 @@ Predictions: %2</source>
     <name>aubs::LagPanel</name>
     <message>
         <source>paper: the paper&apos;s raw cross-correlation on frame indices; ncc: a correlation coefficient per lag; ncc-time: ncc on the timestamps (different rates)</source>
-        <translation type="unfinished"></translation>
+        <translation>paper: 論文の生の相互相関（フレーム番号上）。ncc: ラグごとの相関係数。ncc-time: タイムスタンプ上の ncc（レートが異なる場合）</translation>
     </message>
     <message>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <source>The blend-shape track&apos;s offset on the clock, in seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>時計上でのブレンドシェイプのトラックのオフセット（秒）</translation>
     </message>
     <message>
         <source>&amp;Estimate</source>
-        <translation type="unfinished"></translation>
+        <translation>推定(&amp;E)</translation>
     </message>
     <message>
         <source>&amp;Apply</source>
-        <translation type="unfinished"></translation>
+        <translation>適用(&amp;A)</translation>
     </message>
     <message>
         <source>Estimate the lag with the chosen method (Ctrl+E)</source>
-        <translation type="unfinished"></translation>
+        <translation>選んだ方法でラグを推定（Ctrl+E）</translation>
     </message>
     <message>
         <source>Set the estimated offset on the blend-shape track (Ctrl+Return); undoable</source>
-        <translation type="unfinished"></translation>
+        <translation>推定したオフセットをブレンドシェイプのトラックに設定（Ctrl+Return）。元に戻せます</translation>
     </message>
     <message>
         <source>AU track</source>
-        <translation type="unfinished"></translation>
+        <translation>AU トラック</translation>
     </message>
     <message>
         <source>Blend-shape track</source>
-        <translation type="unfinished"></translation>
+        <translation>ブレンドシェイプのトラック</translation>
     </message>
     <message>
         <source>Channels</source>
@@ -1198,11 +1198,11 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Method</source>
-        <translation type="unfinished"></translation>
+        <translation>方法</translation>
     </message>
     <message>
         <source>[ ] one frame, Shift+[ ] 1 ms, or drag the blend-shape curve</source>
-        <translation type="unfinished"></translation>
+        <translation>[ ] で 1 フレーム、Shift+[ ] で 1 ms、またはブレンドシェイプのカーブをドラッグ</translation>
     </message>
     <message>
         <source>Offset</source>
@@ -1210,71 +1210,71 @@ Predictions: %2</source>
     </message>
     <message>
         <source>clock time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>時計の時刻 (s)</translation>
     </message>
     <message>
         <source>correlation</source>
-        <translation type="unfinished"></translation>
+        <translation>相関</translation>
     </message>
     <message>
         <source>%1 / %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 / %2</translation>
     </message>
     <message>
         <source>The chosen tracks have none of the channel pairs (e.g. AU26_r in the AU track and jawOpen in the blend-shape track).</source>
-        <translation type="unfinished"></translation>
+        <translation>選んだトラックにはどのチャンネルの組もありません（例: AU トラックの AU26_r とブレンドシェイプのトラックの jawOpen）。</translation>
     </message>
     <message>
         <source>%1 / 5 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 / 5 (%2)</translation>
     </message>
     <message>
         <source>%1 (%2), drag to shift</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2)、ドラッグでずらす</translation>
     </message>
     <message>
         <source>No estimate yet: press Estimate (Ctrl+E).</source>
-        <translation type="unfinished"></translation>
+        <translation>まだ推定していません: 「推定」を押してください（Ctrl+E）。</translation>
     </message>
     <message>
         <source>Choose an AU track, a blend-shape track and a channel pair first.</source>
-        <translation type="unfinished"></translation>
+        <translation>先に AU トラック、ブレンドシェイプのトラック、チャンネルの組を選んでください。</translation>
     </message>
     <message>
         <source>Unknown method %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>不明な方法です: %1。</translation>
     </message>
     <message>
         <source>Could not estimate the lag: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ラグを推定できませんでした: %1</translation>
     </message>
     <message>
         <source>max lag %1 frames at %2 Hz (refined %3) · delay %4 s · offset %5 s · peak NCC %6 · peak ratio %7</source>
-        <translation type="unfinished"></translation>
+        <translation>最大ラグ %1 フレーム（%2 Hz、精密化後 %3）· 遅延 %4 秒 · オフセット %5 秒 · ピーク NCC %6 · ピーク比 %7</translation>
     </message>
     <message>
         <source>no other peak</source>
-        <translation type="unfinished"></translation>
+        <translation>他のピークなし</translation>
     </message>
     <message>
         <source>lag (frames)</source>
-        <translation type="unfinished"></translation>
+        <translation>ラグ（フレーム）</translation>
     </message>
     <message>
         <source>peak at %1 frames</source>
-        <translation type="unfinished"></translation>
+        <translation>ピーク: %1 フレーム</translation>
     </message>
     <message>
         <source>lag (frames at %1 Hz; %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>ラグ（フレーム、%1 Hz。%2）</translation>
     </message>
     <message>
         <source>Nothing to apply: estimate the lag first.</source>
-        <translation type="unfinished"></translation>
+        <translation>適用するものがありません: 先にラグを推定してください。</translation>
     </message>
     <message>
         <source>Choose a blend-shape track first.</source>
-        <translation type="unfinished"></translation>
+        <translation>先にブレンドシェイプのトラックを選んでください。</translation>
     </message>
 </context>
 <context>
@@ -1371,87 +1371,87 @@ Predictions: %2</source>
     <name>aubs::ModelPanel</name>
     <message>
         <source>Baseline</source>
-        <translation type="unfinished"></translation>
+        <translation>ベースライン</translation>
     </message>
     <message>
         <source>The built-in FACS-to-ARKit linear mapping (needs no training)</source>
-        <translation type="unfinished"></translation>
+        <translation>組み込みの FACS から ARKit への線形写像（学習不要）</translation>
     </message>
     <message>
         <source>Load model…</source>
-        <translation type="unfinished"></translation>
+        <translation>モデルを読み込む…</translation>
     </message>
     <message>
         <source>A PyTorch checkpoint (.pth) of the paper&apos;s code or a .aubsmodel manifest</source>
-        <translation type="unfinished"></translation>
+        <translation>論文のコードの PyTorch チェックポイント（.pth）または .aubsmodel マニフェスト</translation>
     </message>
     <message>
         <source>Raw input (skip the moving average)</source>
-        <translation type="unfinished"></translation>
+        <translation>生の入力（移動平均を省く）</translation>
     </message>
     <message>
         <source>The paper&apos;s models were trained on a 6-frame moving average of the AU intensities</source>
-        <translation type="unfinished"></translation>
+        <translation>論文のモデルは AU 強度の 6 フレーム移動平均で学習されています</translation>
     </message>
     <message>
         <source>Predict current recording</source>
-        <translation type="unfinished"></translation>
+        <translation>現在の収録を予測</translation>
     </message>
     <message>
         <source>Predict folder…</source>
-        <translation type="unfinished"></translation>
+        <translation>フォルダーを予測…</translation>
     </message>
     <message>
         <source>Run the model on every OpenFace CSV of a folder and write _pred_&lt;key&gt;.csv files</source>
-        <translation type="unfinished"></translation>
+        <translation>フォルダー内のすべての OpenFace CSV でモデルを実行し、_pred_&lt;key&gt;.csv ファイルを書き出す</translation>
     </message>
     <message>
         <source>Model: &lt;b&gt;%1&lt;/b&gt; (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>モデル: &lt;b&gt;%1&lt;/b&gt;（%2）</translation>
     </message>
     <message>
         <source>Adds the prediction as a track of this recording</source>
-        <translation type="unfinished"></translation>
+        <translation>予測をこの収録のトラックとして追加します</translation>
     </message>
     <message>
         <source>The recording has no OpenFace AU track</source>
-        <translation type="unfinished"></translation>
+        <translation>この収録には OpenFace の AU トラックがありません</translation>
     </message>
     <message>
         <source>Load model</source>
-        <translation type="unfinished"></translation>
+        <translation>モデルの読み込み</translation>
     </message>
     <message>
         <source>Loaded %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 を読み込みました</translation>
     </message>
     <message>
         <source>Models (*.pth *.aubsmodel *.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>モデル (*.pth *.aubsmodel *.json);;すべてのファイル (*)</translation>
     </message>
     <message>
         <source>Predicting with %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 で予測しています…</translation>
     </message>
     <message>
         <source>%1: %2 frames in %3 ms (%4)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 フレームを %3 ms で処理（%4）</translation>
     </message>
     <message>
         <source>Folder of OpenFace CSV files</source>
-        <translation type="unfinished"></translation>
+        <translation>OpenFace CSV ファイルのフォルダー</translation>
     </message>
     <message>
         <source>Folder for the predictions</source>
-        <translation type="unfinished"></translation>
+        <translation>予測の保存先フォルダー</translation>
     </message>
     <message>
         <source>Predict folder</source>
-        <translation type="unfinished"></translation>
+        <translation>フォルダーの予測</translation>
     </message>
     <message>
         <source>%1 holds no CSV file.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 には CSV ファイルがありません。</translation>
     </message>
     <message>
         <source>Cancel</source>
@@ -1459,16 +1459,17 @@ Predictions: %2</source>
     </message>
     <message>
         <source>%1: %2 of %3 files (%4 frames) in %5 s, inference %6 s%7</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %3 個中 %2 個のファイル（%4 フレーム）を %5 秒で処理、推論 %6 秒%7</translation>
     </message>
     <message>
         <source>, cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>、キャンセルされました</translation>
     </message>
     <message>
         <source>%1 files failed:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 個のファイルが失敗しました:
+%2</translation>
     </message>
 </context>
 <context>
@@ -1802,19 +1803,19 @@ Predictions: %2</source>
     <name>aubs::VtkGlWidget</name>
     <message>
         <source>The %1 platform cannot show OpenGL widgets: the avatar is not drawn here.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 プラットフォームでは OpenGL ウィジェットを表示できません: ここにはアバターを描画しません。</translation>
     </message>
     <message>
         <source>OpenGL is not available here (platform %1): the avatar cannot be drawn.</source>
-        <translation type="unfinished"></translation>
+        <translation>この環境では OpenGL を使えません（プラットフォーム %1）: アバターを描画できません。</translation>
     </message>
     <message>
         <source>OpenGL %1.%2 is too old for the avatar view (3.2 is needed).</source>
-        <translation type="unfinished"></translation>
+        <translation>OpenGL %1.%2 はアバター表示には古すぎます（3.2 が必要です）。</translation>
     </message>
     <message>
         <source>OpenGL is not available here: the avatar cannot be drawn.</source>
-        <translation type="unfinished"></translation>
+        <translation>この環境では OpenGL を使えません: アバターを描画できません。</translation>
     </message>
 </context>
 <context>
@@ -1852,111 +1853,111 @@ Predictions: %2</source>
     <name>aubs::annotation::AnnotationDocument</name>
     <message>
         <source>Annotation times must be finite numbers.</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーションの時刻は有限の数値でなければなりません。</translation>
     </message>
     <message>
         <source>An annotation cannot end (%1 s) before it starts (%2 s).</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーションの終了（%1 秒）を開始（%2 秒）より前にはできません。</translation>
     </message>
     <message>
         <source>Tier &apos;%1&apos; holds points: start and end must be equal.</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア「%1」はポイントのティアです: 開始と終了は同じでなければなりません。</translation>
     </message>
     <message>
         <source>Tier &apos;%1&apos; holds intervals: an annotation needs a duration.</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア「%1」は区間のティアです: アノテーションには長さが必要です。</translation>
     </message>
     <message>
         <source>An apex must lie between onset and offset of a FACS event.</source>
-        <translation type="unfinished"></translation>
+        <translation>アペックスは FACS イベントのオンセットとオフセットの間になければなりません。</translation>
     </message>
     <message>
         <source>Intensity is one of FACS&apos;s letters A-E, on FACS tiers only.</source>
-        <translation type="unfinished"></translation>
+        <translation>強度は FACS の A～E のいずれかの文字で、FACS ティアでのみ指定できます。</translation>
     </message>
     <message>
         <source>An annotation&apos;s value must be a finite number.</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーションの値は有限の数値でなければなりません。</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not in the vocabulary &apos;%2&apos; of tier &apos;%3&apos;.</source>
-        <translation type="unfinished"></translation>
+        <translation>「%1」はティア「%3」の語彙「%2」にありません。</translation>
     </message>
     <message>
         <source>A tier needs a name.</source>
-        <translation type="unfinished"></translation>
+        <translation>ティアには名前が必要です。</translation>
     </message>
     <message>
         <source>A tier named &apos;%1&apos; exists already.</source>
-        <translation type="unfinished"></translation>
+        <translation>「%1」という名前のティアはすでにあります。</translation>
     </message>
     <message>
         <source>There is no vocabulary &apos;%1&apos;.</source>
-        <translation type="unfinished"></translation>
+        <translation>語彙「%1」はありません。</translation>
     </message>
     <message>
         <source>Add tier %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア %1 の追加</translation>
     </message>
     <message>
         <source>Tier &apos;%1&apos; depends on &apos;%2&apos;: remove it first.</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア「%1」は「%2」に依存しています: 先にそのティアを削除してください。</translation>
     </message>
     <message>
         <source>Remove tier %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア %1 の削除</translation>
     </message>
     <message>
         <source>Rename tier %1 to %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア名を %1 から %2 に変更</translation>
     </message>
     <message>
         <source>Tier &apos;%1&apos; uses &apos;%2&apos;, which vocabulary &apos;%3&apos; lacks.</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア「%1」は「%2」を使っていますが、語彙「%3」にはありません。</translation>
     </message>
     <message>
         <source>Set vocabulary of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 の語彙の設定</translation>
     </message>
     <message>
         <source>A vocabulary needs an id.</source>
-        <translation type="unfinished"></translation>
+        <translation>語彙には ID が必要です。</translation>
     </message>
     <message>
         <source>Tier &apos;%1&apos; uses &apos;%2&apos;: the vocabulary must keep it.</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア「%1」は「%2」を使っています: 語彙から外せません。</translation>
     </message>
     <message>
         <source>Edit vocabulary %1</source>
-        <translation type="unfinished"></translation>
+        <translation>語彙 %1 の編集</translation>
     </message>
     <message>
         <source>Add annotation %1</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーション %1 の追加</translation>
     </message>
     <message>
         <source>Tier &apos;%1&apos; has no annotation %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア「%1」にはアノテーション %2 がありません。</translation>
     </message>
     <message>
         <source>Remove annotation %1</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーション %1 の削除</translation>
     </message>
     <message>
         <source>Edit annotation %1</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーション %1 の編集</translation>
     </message>
     <message>
         <source>Tier names must be unique and not empty (&apos;%1&apos;).</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア名は重複せず、空でない必要があります（「%1」）。</translation>
     </message>
     <message>
         <source>Tier &apos;%1&apos; refers to a missing vocabulary &apos;%2&apos;.</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア「%1」は存在しない語彙「%2」を参照しています。</translation>
     </message>
     <message>
         <source>Replace annotations</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーションの置き換え</translation>
     </message>
 </context>
 <context>
@@ -2540,23 +2541,23 @@ Predictions: %2</source>
     <name>aubs::report</name>
     <message>
         <source>no column &apos;%1&apos;; expected the lag table of `aubs lag --out` (max_lag, delay_ms, max_corr, ...)</source>
-        <translation type="unfinished"></translation>
+        <translation>列「%1」がありません。`aubs lag --out` のラグ表（max_lag, delay_ms, max_corr, ...）が必要です</translation>
     </message>
     <message>
         <source>expected a number in column &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>列「%1」には数値が必要です</translation>
     </message>
     <message>
         <source>Summary</source>
-        <translation type="unfinished"></translation>
+        <translation>概要</translation>
     </message>
     <message>
         <source>Prediction set</source>
-        <translation type="unfinished"></translation>
+        <translation>予測セット</translation>
     </message>
     <message>
         <source>Average</source>
-        <translation type="unfinished"></translation>
+        <translation>平均</translation>
     </message>
     <message>
         <source>Recordings</source>
@@ -2568,75 +2569,75 @@ Predictions: %2</source>
     </message>
     <message>
         <source>paper (per recording)</source>
-        <translation type="unfinished"></translation>
+        <translation>論文（収録ごと）</translation>
     </message>
     <message>
         <source>frame-weighted</source>
-        <translation type="unfinished"></translation>
+        <translation>フレーム加重</translation>
     </message>
     <message>
         <source>Paper average: the mean over recordings, each counting once, as the paper reports it; brackets: %1% bootstrap interval over recordings (%2 resamples, seed %3). Frame-weighted: each recording weighs by its frames.</source>
-        <translation type="unfinished"></translation>
+        <translation>論文の平均: 各収録を 1 回ずつ数えた収録間の平均（論文の報告どおり）。括弧内: 収録に対する %1% ブートストラップ区間（リサンプル %2 回、シード %3）。フレーム加重: 各収録をフレーム数で重み付け。</translation>
     </message>
     <message>
         <source>Per recording, over the flattened frames × 52 values: RMSE = sqrt(mean((p − t)²) + 1e-7) (the paper&apos;s RMSELoss), MAE = mean |p − t|, R² = 1 − Σ(t − p)² / Σ(t − mean t)² (torchmetrics R2Score on the flat vector, one pooled value), cosine similarity of the flat vectors; activation precision = #(p and t active) / #(p active), recall = #(p and t active) / #(t active), %1. Frames compared in %2 mode: %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>収録ごとに、平坦化したフレーム × 52 個の値で計算: RMSE = sqrt(mean((p − t)²) + 1e-7)（論文の RMSELoss）、MAE = mean |p − t|、R² = 1 − Σ(t − p)² / Σ(t − mean t)²（平坦化したベクトルに対する torchmetrics の R2Score、全体で 1 つの値）、平坦化したベクトルのコサイン類似度。活性化の適合率 = #(p と t が活性) / #(p が活性)、再現率 = #(p と t が活性) / #(t が活性)、%1。フレームの比較は %2 モード: %3。</translation>
     </message>
     <message>
         <source>active meaning above %1</source>
-        <translation type="unfinished"></translation>
+        <translation>活性とは %1 を超えること</translation>
     </message>
     <message>
         <source>active meaning not exactly zero, as the paper</source>
-        <translation type="unfinished"></translation>
+        <translation>活性とは厳密に 0 でないこと（論文と同じ）</translation>
     </message>
     <message>
         <source>by index, truncated to the shorter stream, as the paper</source>
-        <translation type="unfinished"></translation>
+        <translation>フレーム番号で対応付け、短い方のストリームに切り詰め（論文と同じ）</translation>
     </message>
     <message>
         <source>predictions interpolated linearly at ground-truth timestamps</source>
-        <translation type="unfinished"></translation>
+        <translation>予測を正解データのタイムスタンプで線形補間</translation>
     </message>
     <message>
         <source>Per blend shape</source>
-        <translation type="unfinished"></translation>
+        <translation>ブレンドシェイプ別</translation>
     </message>
     <message>
         <source>RMSE per blend shape</source>
-        <translation type="unfinished"></translation>
+        <translation>ブレンドシェイプ別の RMSE</translation>
     </message>
     <message>
         <source>RMSE (lower is better)</source>
-        <translation type="unfinished"></translation>
+        <translation>RMSE（低いほど良い）</translation>
     </message>
     <message>
         <source>Mean over recordings of each shape&apos;s RMSE (its frames only).</source>
-        <translation type="unfinished"></translation>
+        <translation>各シェイプの RMSE（そのシェイプのフレームのみ）の収録間の平均。</translation>
     </message>
     <message>
         <source>R² per blend shape</source>
-        <translation type="unfinished"></translation>
+        <translation>ブレンドシェイプ別の R²</translation>
     </message>
     <message>
         <source>R² (higher is better; clipped at −1)</source>
-        <translation type="unfinished"></translation>
+        <translation>R²（高いほど良い。−1 で打ち切り）</translation>
     </message>
     <message>
         <source>Shapes the ground truth never moves have no R² (no bar).</source>
-        <translation type="unfinished"></translation>
+        <translation>正解データで一度も動かないシェイプには R² がありません（棒なし）。</translation>
     </message>
     <message>
         <source>Activation recall per blend shape</source>
-        <translation type="unfinished"></translation>
+        <translation>ブレンドシェイプ別の活性化の再現率</translation>
     </message>
     <message>
         <source>recall</source>
-        <translation type="unfinished"></translation>
+        <translation>再現率</translation>
     </message>
     <message>
         <source>Share of the ground truth&apos;s active frames the prediction also activates.</source>
-        <translation type="unfinished"></translation>
+        <translation>正解データで活性なフレームのうち、予測も活性にしている割合。</translation>
     </message>
     <message>
         <source>Blend shape</source>
@@ -2644,7 +2645,7 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Region</source>
-        <translation type="unfinished"></translation>
+        <translation>部位</translation>
     </message>
     <message>
         <source>RMSE</source>
@@ -2672,39 +2673,39 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Means over recordings of the per-shape scores; – where undefined (a shape that never moves or never activates).</source>
-        <translation type="unfinished"></translation>
+        <translation>シェイプ別スコアの収録間の平均。定義できない場合は –（一度も動かない、または一度も活性にならないシェイプ）。</translation>
     </message>
     <message>
         <source>no compared recording has this key</source>
-        <translation type="unfinished"></translation>
+        <translation>このキーを持つ比較済みの収録はありません</translation>
     </message>
     <message>
         <source>Recording %1</source>
-        <translation type="unfinished"></translation>
+        <translation>収録 %1</translation>
     </message>
     <message>
         <source>%1: RMSE %2, R² %3, precision %4, recall %5 over %6 frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: RMSE %2、R² %3、適合率 %4、再現率 %5（%6 フレーム）</translation>
     </message>
     <message>
         <source>%1. %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1。%2。</translation>
     </message>
     <message>
         <source>The recording with the median RMSE of %1 (a typical take)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 の RMSE が中央値の収録（典型的なテイク）</translation>
     </message>
     <message>
         <source>The recording asked for</source>
-        <translation type="unfinished"></translation>
+        <translation>指定された収録</translation>
     </message>
     <message>
         <source>time (s, ground-truth clock)</source>
-        <translation type="unfinished"></translation>
+        <translation>時間 (s、正解データの時計)</translation>
     </message>
     <message>
         <source>weight</source>
-        <translation type="unfinished"></translation>
+        <translation>ウェイト</translation>
     </message>
     <message>
         <source>ground truth</source>
@@ -2712,127 +2713,127 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Shapes shown: %1 (%2).</source>
-        <translation type="unfinished"></translation>
+        <translation>表示したシェイプ: %1（%2）。</translation>
     </message>
     <message>
         <source>the four the ground truth moves most</source>
-        <translation type="unfinished"></translation>
+        <translation>正解データで最もよく動く 4 つ</translation>
     </message>
     <message>
         <source>as asked</source>
-        <translation type="unfinished"></translation>
+        <translation>指定どおり</translation>
     </message>
     <message>
         <source>Absolute error |prediction − ground truth| of %1, every blend shape over time</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 の絶対誤差 |予測 − 正解データ|、すべてのブレンドシェイプの時間変化</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>時間 (s)</translation>
     </message>
     <message>
         <source>|error|</source>
-        <translation type="unfinished"></translation>
+        <translation>|誤差|</translation>
     </message>
     <message>
         <source>Rows in Live Link Face order (eyes, jaw, mouth, brows, cheeks, nose, tongue); colour scale to the largest error.</source>
-        <translation type="unfinished"></translation>
+        <translation>行は Live Link Face の順（目、顎、口、眉、頬、鼻、舌）。色の尺度は最大誤差に合わせています。</translation>
     </message>
     <message>
         <source>Key</source>
-        <translation type="unfinished"></translation>
+        <translation>キー</translation>
     </message>
     <message>
         <source>By %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 別</translation>
     </message>
     <message>
         <source>Lag between OpenFace and ARKit</source>
-        <translation type="unfinished"></translation>
+        <translation>OpenFace と ARKit の間のラグ</translation>
     </message>
     <message>
         <source>Quantity</source>
-        <translation type="unfinished"></translation>
+        <translation>項目</translation>
     </message>
     <message>
         <source>Mean</source>
-        <translation type="unfinished"></translation>
+        <translation>平均</translation>
     </message>
     <message>
         <source>Median</source>
-        <translation type="unfinished"></translation>
+        <translation>中央値</translation>
     </message>
     <message>
         <source>Min</source>
-        <translation type="unfinished"></translation>
+        <translation>最小</translation>
     </message>
     <message>
         <source>Max</source>
-        <translation type="unfinished"></translation>
+        <translation>最大</translation>
     </message>
     <message>
         <source>max_lag (frames)</source>
-        <translation type="unfinished"></translation>
+        <translation>max_lag（フレーム）</translation>
     </message>
     <message>
         <source>delay (s; the paper&apos;s delay_ms column)</source>
-        <translation type="unfinished"></translation>
+        <translation>遅延 (s。論文の delay_ms 列)</translation>
     </message>
     <message>
         <source>max_corr</source>
-        <translation type="unfinished"></translation>
+        <translation>max_corr</translation>
     </message>
     <message>
         <source>%1 recordings from %2: lag of AU26_r against JawOpen by cross-correlation (au_bs_lagMeasure). Negative max_lag: the ARKit stream starts later.</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 の %1 件の収録: 相互相関による JawOpen に対する AU26_r のラグ（au_bs_lagMeasure）。max_lag が負: ARKit のストリームが後から始まります。</translation>
     </message>
     <message>
         <source>Recordings per lag</source>
-        <translation type="unfinished"></translation>
+        <translation>ラグ別の収録数</translation>
     </message>
     <message>
         <source>recordings</source>
-        <translation type="unfinished"></translation>
+        <translation>収録数</translation>
     </message>
     <message>
         <source>%1 frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 フレーム</translation>
     </message>
     <message>
         <source>Video comparison</source>
-        <translation type="unfinished"></translation>
+        <translation>動画の比較</translation>
     </message>
     <message>
         <source>%1 against %2: %3 frames compared (%4 and %5 in the files), %6x%7. Mean SSIM %8 (grayscale, %9 window); mean PSNR %10 dB over %11 differing frames, %12 frames identical. PSNR uses peak 255 in double precision over the colour frames; the paper&apos;s notebook subtracted uint8 arrays, which wraps squared differences modulo 256 (its value is kept per frame in video.csv as psnr_paper_uint8).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 と %2 の比較: %3 フレームを比較（ファイル内ではそれぞれ %4 と %5）、%6x%7。平均 SSIM %8（グレースケール、%9 ウィンドウ）。異なる %11 フレームでの平均 PSNR %10 dB、同一のフレーム %12。PSNR はカラーフレームに対しピーク 255、倍精度で計算しています。論文のノートブックは uint8 配列どうしを引き算しており、二乗差が 256 を法として折り返されます（その値はフレームごとに video.csv の psnr_paper_uint8 に残しています）。</translation>
     </message>
     <message>
         <source>the notebook&apos;s 7×7 uniform</source>
-        <translation type="unfinished"></translation>
+        <translation>ノートブックの 7×7 一様</translation>
     </message>
     <message>
         <source>11×11 Gaussian</source>
-        <translation type="unfinished"></translation>
+        <translation>11×11 ガウシアン</translation>
     </message>
     <message>
         <source>SSIM per frame</source>
-        <translation type="unfinished"></translation>
+        <translation>フレームごとの SSIM</translation>
     </message>
     <message>
         <source>PSNR per frame (identical frames omitted)</source>
-        <translation type="unfinished"></translation>
+        <translation>フレームごとの PSNR（同一のフレームは省略）</translation>
     </message>
     <message>
         <source>frame</source>
-        <translation type="unfinished"></translation>
+        <translation>フレーム</translation>
     </message>
     <message>
         <source>Frame %1, the lowest SSIM (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>フレーム %1、SSIM が最も低いフレーム（%2）</translation>
     </message>
     <message>
         <source>Left: %1; middle: %2; right: the SSIM map (dark = different) with regions over 40 px boxed, as the notebook draws them.</source>
-        <translation type="unfinished"></translation>
+        <translation>左: %1、中央: %2、右: SSIM マップ（暗いほど異なる）。40 px を超える領域を、ノートブックと同じく枠で囲んでいます。</translation>
     </message>
     <message>
         <source>Problem</source>
@@ -2844,51 +2845,51 @@ Predictions: %2</source>
     </message>
     <message>
         <source>ground truth without prediction</source>
-        <translation type="unfinished"></translation>
+        <translation>予測のない正解データ</translation>
     </message>
     <message>
         <source>%1 prediction without ground truth</source>
-        <translation type="unfinished"></translation>
+        <translation>正解データのない %1 の予測</translation>
     </message>
     <message>
         <source>name does not match the key pattern</source>
-        <translation type="unfinished"></translation>
+        <translation>名前がキーのパターンに一致しない</translation>
     </message>
     <message>
         <source>key found twice</source>
-        <translation type="unfinished"></translation>
+        <translation>キーが重複</translation>
     </message>
     <message>
         <source>could not be read or compared</source>
-        <translation type="unfinished"></translation>
+        <translation>読み込みまたは比較ができなかった</translation>
     </message>
     <message>
         <source>Files left out</source>
-        <translation type="unfinished"></translation>
+        <translation>除外したファイル</translation>
     </message>
     <message>
         <source>Provenance</source>
-        <translation type="unfinished"></translation>
+        <translation>来歴</translation>
     </message>
     <message>
         <source>Created %1 by aubs %2. Command: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 に aubs %2 で作成。コマンド: %3</translation>
     </message>
     <message>
         <source>Settings: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>設定: %1</translation>
     </message>
     <message>
         <source>Role</source>
-        <translation type="unfinished"></translation>
+        <translation>役割</translation>
     </message>
     <message>
         <source>Bytes</source>
-        <translation type="unfinished"></translation>
+        <translation>バイト</translation>
     </message>
     <message>
         <source>%1 input files.</source>
-        <translation type="unfinished"></translation>
+        <translation>入力ファイル %1 個。</translation>
     </message>
     <message>
         <source>cannot write: %1</source>
@@ -2896,43 +2897,43 @@ Predictions: %2</source>
     </message>
     <message>
         <source>%1 recordings, prediction sets %2, %3 mode · aubs %4 · %5</source>
-        <translation type="unfinished"></translation>
+        <translation>収録 %1 件、予測セット %2、%3 モード · aubs %4 · %5</translation>
     </message>
     <message>
         <source>lag table</source>
-        <translation type="unfinished"></translation>
+        <translation>ラグ表</translation>
     </message>
     <message>
         <source>video</source>
-        <translation type="unfinished"></translation>
+        <translation>動画</translation>
     </message>
     <message>
         <source>No recording could be compared: see the files left out below.</source>
-        <translation type="unfinished"></translation>
+        <translation>比較できた収録はありません: 下の「除外したファイル」を見てください。</translation>
     </message>
     <message>
         <source>cannot create the folder</source>
-        <translation type="unfinished"></translation>
+        <translation>フォルダーを作成できません</translation>
     </message>
     <message>
         <source>cannot be read for its hash: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ハッシュを計算するために読み込めません: %1</translation>
     </message>
     <message>
         <source>read error while hashing</source>
-        <translation type="unfinished"></translation>
+        <translation>ハッシュ計算中の読み込みエラー</translation>
     </message>
     <message>
         <source>Per annotation label</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーションのラベル別</translation>
     </message>
     <message>
         <source>RMSE per label</source>
-        <translation type="unfinished"></translation>
+        <translation>ラベル別の RMSE</translation>
     </message>
     <message>
         <source>Mean over the recordings that have the label of the RMSE over that label&apos;s frames.</source>
-        <translation type="unfinished"></translation>
+        <translation>そのラベルのフレームでの RMSE を、そのラベルを持つ収録で平均した値。</translation>
     </message>
     <message>
         <source>Label</source>
@@ -2940,62 +2941,62 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Each label&apos;s frames scored on their own (pooled over its intervals within a recording), then averaged over recordings as the paper does.</source>
-        <translation type="unfinished"></translation>
+        <translation>各ラベルのフレームを単独で評価し（収録内ではそのラベルの区間をまとめて）、論文と同じく収録間で平均しています。</translation>
     </message>
     <message>
         <source>Coding agreement</source>
-        <translation type="unfinished"></translation>
+        <translation>コーディングの一致度</translation>
     </message>
     <message>
         <source>AU / label</source>
-        <translation type="unfinished"></translation>
+        <translation>AU / ラベル</translation>
     </message>
     <message>
         <source>kappa</source>
-        <translation type="unfinished"></translation>
+        <translation>カッパ</translation>
     </message>
     <message>
         <source>precision</source>
-        <translation type="unfinished"></translation>
+        <translation>適合率</translation>
     </message>
     <message>
         <source>F1</source>
-        <translation type="unfinished"></translation>
+        <translation>F1</translation>
     </message>
     <message>
         <source>events (reference / other)</source>
-        <translation type="unfinished"></translation>
+        <translation>イベント（基準 / 比較）</translation>
     </message>
     <message>
         <source>matched</source>
-        <translation type="unfinished"></translation>
+        <translation>一致</translation>
     </message>
     <message>
         <source>mean |onset| s</source>
-        <translation type="unfinished"></translation>
+        <translation>平均 |オンセット| s</translation>
     </message>
     <message>
         <source>mean |offset| s</source>
-        <translation type="unfinished"></translation>
+        <translation>平均 |オフセット| s</translation>
     </message>
     <message>
         <source>%1 against %2 over %3 frames%4 (%5). Cohen&apos;s kappa frame by frame; precision and recall take the first as the reference; events matched one to one by overlap.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 と %2 を %3 フレームで比較%4（%5）。Cohen のカッパ係数はフレームごと。適合率と再現率は前者を基準とします。イベントは重なりで 1 対 1 に対応付けています。</translation>
     </message>
     <message>
         <source>, %1 OpenFace frames without tracking left out</source>
-        <translation type="unfinished"></translation>
+        <translation>、トラッキングのない OpenFace の %1 フレームを除外</translation>
     </message>
     <message>
         <source>agreement</source>
-        <translation type="unfinished"></translation>
+        <translation>一致度</translation>
     </message>
 </context>
 <context>
     <name>aubs::studio::Demo</name>
     <message>
         <source>&lt;p&gt;&lt;b&gt;This demo combines recordings that are not of the same take.&lt;/b&gt; No public recording has both a face video and an ARKit capture of the same performance, so the tracks do not correspond frame by frame: the demo shows how the studio works, not how well a model performs.&lt;/p&gt;&lt;ul&gt;&lt;li&gt;&lt;b&gt;Ground truth&lt;/b&gt;: a real iPhone ARKit capture made with Epic&apos;s Live Link Face (S07-001.csv, from alexdjulin/LiveLinkFace-CSV-Retarget-For-Motionbuilder, MIT licence, © 2021 Alexandre Donciu-Julin).&lt;/li&gt;&lt;li&gt;&lt;b&gt;Video&lt;/b&gt;: a face video by Wolfgang Langer on Pexels (Pexels licence), as shipped in the py-feat test data (cosanlab/py-feat, MIT licence).&lt;/li&gt;&lt;li&gt;&lt;b&gt;AU input&lt;/b&gt;: a real OpenFace 2.0 output (OpenFace_Test.csv, py-feat test data, MIT licence, © 2022 py-feat authors), from yet another video.&lt;/li&gt;&lt;li&gt;&lt;b&gt;Prediction&lt;/b&gt;: this project&apos;s FACS-to-ARKit baseline model run on that OpenFace output (aubs infer --model baseline).&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;Details: resources/demo/NOTICE.md.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;このデモは、同じテイクではない収録を組み合わせています。&lt;/b&gt;同じ演技の顔動画と ARKit キャプチャーを両方備えた公開収録はないため、トラックはフレーム単位で対応していません。このデモが示すのはスタジオの使い方であり、モデルの性能ではありません。&lt;/p&gt;&lt;ul&gt;&lt;li&gt;&lt;b&gt;正解データ&lt;/b&gt;: Epic の Live Link Face で作成した実際の iPhone ARKit キャプチャー（S07-001.csv、alexdjulin/LiveLinkFace-CSV-Retarget-For-Motionbuilder より、MIT licence、© 2021 Alexandre Donciu-Julin）。&lt;/li&gt;&lt;li&gt;&lt;b&gt;動画&lt;/b&gt;: Pexels の Wolfgang Langer による顔動画（Pexels licence）。py-feat のテストデータ（cosanlab/py-feat、MIT licence）に含まれているものです。&lt;/li&gt;&lt;li&gt;&lt;b&gt;AU 入力&lt;/b&gt;: 実際の OpenFace 2.0 の出力（OpenFace_Test.csv、py-feat のテストデータ、MIT licence、© 2022 py-feat authors）。さらに別の動画から得たものです。&lt;/li&gt;&lt;li&gt;&lt;b&gt;予測&lt;/b&gt;: その OpenFace 出力に対して、このプロジェクトの FACS から ARKit へのベースラインモデルを実行した結果（aubs infer --model baseline）。&lt;/li&gt;&lt;/ul&gt;&lt;p&gt;詳細: resources/demo/NOTICE.md&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -3418,19 +3419,19 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Annotations</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーション</translation>
     </message>
     <message>
         <source>Model</source>
-        <translation type="unfinished"></translation>
+        <translation>モデル</translation>
     </message>
     <message>
         <source>Avatar</source>
-        <translation type="unfinished"></translation>
+        <translation>アバター</translation>
     </message>
     <message>
         <source>Lag</source>
-        <translation type="unfinished"></translation>
+        <translation>ラグ</translation>
     </message>
 </context>
 <context>
