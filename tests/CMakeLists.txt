@@ -3,6 +3,13 @@
 # AUBS_SHARED_DIR and QSKIP when it is absent, so the suite passes on a user's machine.
 set(AUBS_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared data folder beside the checkout")
 
+# ASan + UBSan (the asan preset) make the suite several times slower: the same tests get longer.
+if(AUBS_SANITIZE)
+  set(AUBS_TEST_TIMEOUT 1800)
+else()
+  set(AUBS_TEST_TIMEOUT 600)
+endif()
+
 # aubs_add_test(NAME source.cpp... [LIBS lib...]) adds a QtTest executable and its CTest entry.
 function(aubs_add_test name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
@@ -14,11 +21,11 @@ function(aubs_add_test name)
     AUBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AUBS_SHARED_DIR="${AUBS_SHARED_DIR}")
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${AUBS_TEST_TIMEOUT})
 endfunction()
 
 # One folder per area, mirroring core/ and widgets/.
-foreach(area model io video align metrics infer avatar render report project annotation widgets studio)
+foreach(area model io video align metrics infer avatar render report project annotation widgets studio hardening)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
   endif()

@@ -2,10 +2,10 @@
 
 #include "core/annotation/eaf.h"
 #include "core/annotation/eaf_conventions.h"
+#include "core/io/file_bytes.h"
 #include "core/io/file_error.h"
 
 #include <QCoreApplication>
-#include <QFile>
 #include <QHash>
 #include <QSet>
 #include <QXmlStreamReader>
@@ -587,10 +587,9 @@ AnnotationSet parseEaf(const QByteArray &xml, const QString &pathForErrors, QStr
 
 AnnotationSet readEaf(const QString &path, QStringList *notes)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        throw FileError(path, tr("cannot open: %1").arg(file.errorString()));
-    return parseEaf(file.readAll(), path, notes);
+    // An ELAN file of a long corpus is tens of MB; refusing beyond 1 GiB (and beyond the memory
+    // available) before reading keeps a damaged or hostile file from exhausting memory.
+    return parseEaf(readFileBytes(path, qint64(1) << 30), path, notes);
 }
 
 }  // namespace aubs::annotation

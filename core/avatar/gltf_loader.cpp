@@ -2,6 +2,7 @@
 
 #include "core/avatar/gltf_accessor.h"
 #include "core/avatar/target_mapping.h"
+#include "core/io/file_bytes.h"
 #include "core/io/file_error.h"
 
 #include <QFile>
@@ -78,7 +79,8 @@ QStringList namesFromExtras(const tinygltf::Value &extras)
 std::vector<Eigen::Vector3f> toVec3(const std::vector<float> &f)
 {
     std::vector<Eigen::Vector3f> v(f.size() / 3);
-    std::memcpy(static_cast<void *>(v.data()), f.data(), v.size() * sizeof(Eigen::Vector3f));
+    if (!v.empty())  // an empty accessor has no data pointer, and memcpy may not take null
+        std::memcpy(static_cast<void *>(v.data()), f.data(), v.size() * sizeof(Eigen::Vector3f));
     return v;
 }
 
@@ -267,26 +269,12 @@ std::vector<Eigen::Vector3f> computeNormals(const std::vector<Eigen::Vector3f> &
     return n;
 }
 
-Avatar loadAvatar(const QString &path)
+namespace {
+
+// What follows tinygltf's parse: our own validation (accessors, buffer bounds, morph targets,
+// nodes) and the conversion to an Avatar. Shared by the file and the in-memory entry.
+Avatar avatarFromModel(const tinygltf::Model &model, const QString &path)
 {
-    if (!QFileInfo::exists(path))
-        throw FileError(path, QStringLiteral("the avatar file does not exist"));
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        throw FileError(path, QStringLiteral("cannot open the avatar file: %1").arg(file.errorString()));
-    const bool binary = file.peek(4) == QByteArrayLiteral("glTF");
-    file.close();
-
-    tinygltf::TinyGLTF gltf;
-    gltf.SetImageLoader(&decodeImage, nullptr);
-    tinygltf::Model model;
-    std::string err, warn;
-    const std::string p = QFile::encodeName(path).toStdString();
-    const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, p) : gltf.LoadASCIIFromFile(&model, &err, &warn, p);
-    if (!ok)
-        throw FileError(path, QStringLiteral("not a readable glTF 2.0 file: %1")
-                                  .arg(QString::fromStdString(err.empty() ? warn : err).trimmed()));
-
     Avatar avatar;
     avatar.path = path;
     avatar.copyright = QString::fromStdString(model.asset.copyright);
@@ -321,6 +309,85 @@ Avatar loadAvatar(const QString &path)
     readNodes(model, avatar, path);
     bindToArkit(avatar);
     return avatar;
+}
+
+void throwUnreadable(const QString &path, const std::string &err, const std::string &warn)
+{
+    throw FileError(path, QStringLiteral("not a readable glTF 2.0 file: %1")
+                              .arg(QString::fromStdString(err.empty() ? warn : err).trimmed()));
+}
+
+// In-memory input may name no files: external buffer and image URIs are refused (a fuzzer's
+// bytes must not make the loader open arbitrary paths). Every file "exists", so that tinygltf
+// goes on to the read below, which refuses it with a message saying why.
+bool anyFileExists(const std::string &, void *) { return true; }
+std::string sameFilePath(const std::string &p, void *) { return p; }
+bool refuseFileRead(std::vector<unsigned char> *, std::string *err, const std::string &p, void *)
+{
+    if (err)
+        *err += "external file '" + p + "' referenced from in-memory glTF\n";
+    return false;
+}
+bool refuseFileWrite(std::string *, const std::string &, const std::vector<unsigned char> &, void *) { return false; }
+
+// tinygltf passes sizes as unsigned int (and a GLB's length field is 32 bits): 2 GiB keeps every
+// size it computes in range, far beyond any avatar. A larger or memory-exceeding file is refused
+// before tinygltf reads it whole.
+constexpr qint64 kMaxAvatarBytes = qint64(2) << 30;
+
+// tinygltf's reader for the file and its external buffers and images, with that limit.
+bool readBoundedFile(std::vector<unsigned char> *out, std::string *err, const std::string &p, void *)
+{
+    try {
+        const QByteArray bytes = readFileBytes(QFile::decodeName(p.c_str()), kMaxAvatarBytes);
+        out->assign(bytes.begin(), bytes.end());
+        return true;
+    } catch (const FileError &e) {
+        if (err)
+            *err += e.toString().toStdString() + "\n";
+        return false;
+    }
+}
+
+}  // namespace
+
+Avatar loadAvatar(const QString &path)
+{
+    if (!QFileInfo::exists(path))
+        throw FileError(path, QStringLiteral("the avatar file does not exist"));
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        throw FileError(path, QStringLiteral("cannot open the avatar file: %1").arg(file.errorString()));
+    const bool binary = file.peek(4) == QByteArrayLiteral("glTF");
+    checkFileSize(path, file.size(), kMaxAvatarBytes);
+    file.close();
+
+    tinygltf::TinyGLTF gltf;
+    gltf.SetImageLoader(&decodeImage, nullptr);
+    gltf.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &readBoundedFile, &tinygltf::WriteWholeFile, nullptr});
+    tinygltf::Model model;
+    std::string err, warn;
+    const std::string p = QFile::encodeName(path).toStdString();
+    const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, p) : gltf.LoadASCIIFromFile(&model, &err, &warn, p);
+    if (!ok)
+        throwUnreadable(path, err, warn);
+    return avatarFromModel(model, path);
+}
+
+Avatar loadAvatarFromBytes(const QByteArray &bytes, const QString &name)
+{
+    tinygltf::TinyGLTF gltf;
+    gltf.SetImageLoader(&decodeImage, nullptr);
+    gltf.SetFsCallbacks({&anyFileExists, &sameFilePath, &refuseFileRead, &refuseFileWrite, nullptr});
+    tinygltf::Model model;
+    std::string err, warn;
+    const auto *data = reinterpret_cast<const unsigned char *>(bytes.constData());
+    const bool ok = bytes.startsWith("glTF")
+                        ? gltf.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(bytes.size()))
+                        : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.constData(), unsigned(bytes.size()), "");
+    if (!ok)
+        throwUnreadable(name, err, warn);
+    return avatarFromModel(model, name);
 }
 
 }  // namespace aubs::avatar

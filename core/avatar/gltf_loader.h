@@ -9,12 +9,16 @@
 
 #include "core/avatar/avatar_model.h"
 
+#include <QByteArray>
 #include <QString>
 
 namespace aubs::avatar {
 
 // Throws aubs::FileError naming the file (and the accessor, mesh or node) for anything it cannot read.
 Avatar loadAvatar(const QString &path);
+// The same from bytes (.glb, or .gltf with only data: URIs; external files are refused); name
+// stands for the file in messages. The fuzz target's entry.
+Avatar loadAvatarFromBytes(const QByteArray &bytes, const QString &name);
 
 // Area-weighted vertex normals of a triangle list (also used after morphing).
 std::vector<Eigen::Vector3f> computeNormals(const std::vector<Eigen::Vector3f> &positions,

@@ -1,6 +1,8 @@
 #include "core/project/project.h"
 
+#include "core/io/file_bytes.h"
 #include "core/io/file_error.h"
+#include "core/project/project_limits.h"
 #include "core/io/format.h"
 #include "core/io/video_probe.h"
 
@@ -239,11 +241,8 @@ void saveProject(const Project &project, const QString &path)
 
 LoadedProject loadProject(const QString &path)
 {
-    QFile in(path);
-    if (!in.open(QIODevice::ReadOnly))
-        throw FileError(path, Text::tr("cannot open: %1").arg(in.errorString()));
     QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(in.readAll(), &error);
+    const QJsonDocument doc = QJsonDocument::fromJson(readFileBytes(path, kMaxProjectBytes), &error);
     if (error.error != QJsonParseError::NoError)
         throw FileError(path, Text::tr("invalid JSON at byte %1: %2").arg(error.offset).arg(error.errorString()));
     if (!doc.isObject())

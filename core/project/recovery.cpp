@@ -1,6 +1,8 @@
 #include "core/project/recovery.h"
 
+#include "core/io/file_bytes.h"
 #include "core/io/file_error.h"
+#include "core/project/project_limits.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -29,11 +31,8 @@ QString lockPathOf(const QString &recoveryFile)
 
 QJsonObject readJson(const QString &path)
 {
-    QFile in(path);
-    if (!in.open(QIODevice::ReadOnly))
-        throw FileError(path, Text::tr("cannot open: %1").arg(in.errorString()));
     QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(in.readAll(), &error);
+    const QJsonDocument doc = QJsonDocument::fromJson(readFileBytes(path, kMaxProjectBytes), &error);
     if (error.error != QJsonParseError::NoError || !doc.isObject())
         throw FileError(path, Text::tr("not a readable recovery file (%1)").arg(error.errorString()));
     return doc.object();

@@ -62,8 +62,14 @@ DecodedFrame FrameDecoder::frame(int index)
 
 bool FrameDecoder::decodeNext(DecodedFrame *out)
 {
-    if (!m_capture.grab())
-        return false;
+    // A damaged packet (a broken frame in the middle of the file) makes one grab() fail, and the
+    // packets after it decode again: OpenCV gives up on the packet, not on the stream. So only a
+    // run of failures ends the stream; a shorter one skips the broken frames and plays on. At the
+    // real end every grab fails at once, so the run costs little.
+    constexpr int kMaxBrokenPackets = 64;
+    for (int failures = 0; !m_capture.grab();)
+        if (++failures >= kMaxBrokenPackets)
+            return false;
     ++m_stats.decodedFrames;
     // POS_MSEC after grab() is the presentation time of the frame just grabbed, except for the
     // frames FFmpeg flushes out of the decoder at the end of a stream with B-frames: those come

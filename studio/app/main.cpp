@@ -2,6 +2,7 @@
 //   aubs-studio [--demo] [--open PROJECT_OR_FILE...] [--seek SECONDS] [--size WxH]
 //               [--screenshot FILE.png] [--lang en|ja] [--dataset FOLDER] [--raise PANEL...] [FILES...]
 // --screenshot renders the window as it would appear (after the video frames are decoded) and exits.
+#include "autosave.h"
 #include "language.h"
 #include "main_window.h"
 #include "widgets/avatar/vtk_gl_widget.h"
@@ -15,6 +16,7 @@
 #include <QEventLoop>
 #include <QRegularExpression>
 #include <QTextStream>
+#include <QTimer>
 
 namespace {
 
@@ -22,6 +24,33 @@ int fail(const QString &message)
 {
     QTextStream(stderr) << "aubs-studio: " << message << '\n';
     return 2;
+}
+
+// Test hook for tests/hardening (crash-safe work), never set in normal use:
+// AUBS_TEST_EDIT_LOOP=save|edit edits the first track's offset in a loop (offset k ms at step k)
+// through the session's undoable edit path. "save": saves the open project after every edit (the
+// real save path, as File > Save does) and prints "saved k". "edit": waits for each autosave,
+// prints "autosaved k", then edits again. The test SIGKILLs the studio at random moments.
+void startTestEditLoop(aubs::studio::MainWindow &window, const QString &mode)
+{
+    auto step = std::make_shared<int>(0);
+    auto edit = [&window, step, mode] {
+        ++*step;
+        window.session().setTrackOffset(0, *step / 1000.0);
+        QTextStream out(stdout);
+        out << "edited " << *step << Qt::endl;
+        if (mode == QLatin1String("save") && window.saveProjectAs(window.session().projectPath()))
+            out << "saved " << *step << Qt::endl;
+    };
+    if (mode == QLatin1String("edit"))
+        QObject::connect(&window.autosave(), &aubs::studio::Autosave::saved, &window, [step, edit] {
+            QTextStream(stdout) << "autosaved " << *step << Qt::endl;
+            QTimer::singleShot(0, edit);
+        });
+    auto *timer = new QTimer(&window);
+    timer->setSingleShot(mode == QLatin1String("edit"));
+    QObject::connect(timer, &QTimer::timeout, &window, edit);
+    timer->start(0);
 }
 
 }  // namespace
@@ -133,5 +162,7 @@ int main(int argc, char **argv)
             return fail(QStringLiteral("cannot write %1").arg(file));
         return opened ? 0 : 2;
     }
+    if (const QString mode = qEnvironmentVariable("AUBS_TEST_EDIT_LOOP"); !mode.isEmpty())
+        startTestEditLoop(window, mode);
     return app.exec();
 }
