@@ -146,7 +146,7 @@ private slots:
         writeFile(badNumber, bad);
         const QString empty = m_pred + QStringLiteral("/p19_ita_high_EMOTION100_060_whole.csv");
         writeFile(empty, {});
-        m_corrupt = {{cut, QStringLiteral("line")}, {garbage, QString()}, {badNumber, QStringLiteral("0.5x0")}, {empty, QStringLiteral("empty")}};
+        m_corrupt = {{cut, QStringLiteral("expected")}, {garbage, QString()}, {badNumber, QStringLiteral("0.5x0")}, {empty, QStringLiteral("empty")}};
     }
 
     void batchLoaderListsTheCorruptFilesAndLoadsTheRest()
@@ -184,12 +184,12 @@ private slots:
         QVERIFY2(r.err.contains(QByteArray::number(kRecordings - 3) + " pairs measured"), r.err.right(500).constData());
         QFile f(table);
         QVERIFY(f.open(QIODevice::ReadOnly));
-        QCOMPARE(f.readAll().count('\n'), qsizetype(kRecordings + 1));  // header and one row per pair
+        QCOMPARE(f.readAll().count('\n'), qsizetype(kRecordings - 3 + 1));  // header and one row per measured pair
     }
 
     void metricsNameTheCorruptFiles()
     {
-        const QString pattern = paperArkitKeyPattern().pattern();
+        const QString pattern = align::paperArkitKeyPattern().pattern();
         const Run r = runAubs({QStringLiteral("metrics"), QStringLiteral("--gt"), m_arkit, QStringLiteral("--pred"),
                                QStringLiteral("copy=") + m_pred, QStringLiteral("--gt-pattern"), pattern, QStringLiteral("--json"),
                                QStringLiteral("--jobs"), QStringLiteral("2")});

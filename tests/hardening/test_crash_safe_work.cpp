@@ -9,6 +9,7 @@
 //     the kill; the project on disk is untouched.
 // The random seed is printed; AUBS_TEST_SEED=N repeats a run.
 
+#include "core/io/file_error.h"
 #include "core/project/project.h"
 #include "core/project/recovery.h"
 #include "test_support.h"
@@ -110,13 +111,16 @@ private slots:
         const QString track = m_dir.filePath(QStringLiteral("take.csv"));
         QVERIFY(QFile::copy(test::dataPath(QStringLiteral("real/livelinkface/MySlate_3_Jason_Millers_iPhone.csv")), track));
         m_initial.recording.tracks.push_back(readRecordingTrack(track));
+        // 4 MB that every save writes again (a top-level key of a newer schema, kept verbatim):
+        // saves then take most of the loop's time, so the random kills land inside them.
+        m_initial.unknownKeys.insert(QStringLiteral("x_hardening_padding"), QString(4 << 20, QLatin1Char('x')));
         m_project = m_dir.filePath(QStringLiteral("work.aubs"));
         saveProject(m_initial, m_project);
     }
 
     void killDuringSaves()
     {
-        int tornSaves = 0;  // kills that left QSaveFile's temporary file: the kill hit a save
+        int duringSave = 0;  // kills after an edit and before its save returned
         for (int run = 0; run < kSaveKills; ++run) {
             const QTemporaryDir home;
             const Progress p = parse(runAndKill(QStringLiteral("save"), home.path(), "saved 1\n", 300));
@@ -132,12 +136,10 @@ private slots:
             // Old or new: the last save reported, or the one under way when the kill came.
             QVERIFY2(step == p.saved || step == p.saved + 1,
                      qPrintable(QStringLiteral("run %1: on disk step %2, last saved %3").arg(run).arg(step).arg(p.saved)));
-            const QStringList leftovers = QDir(m_dir.path()).entryList({QStringLiteral("work.aubs.*")}, QDir::Files);
-            tornSaves += leftovers.isEmpty() ? 0 : 1;
-            for (const QString &f : leftovers)
-                QFile::remove(m_dir.filePath(f));
+            QCOMPARE(onDisk.project.unknownKeys.value(QStringLiteral("x_hardening_padding")).toString().size(), qsizetype(4 << 20));
+            duringSave += p.edited > p.saved ? 1 : 0;
         }
-        qInfo("%d kills, %d of them during a save (a temporary file left)", kSaveKills, tornSaves);
+        qInfo("%d kills, %d of them between an edit and the end of its save", kSaveKills, duringSave);
     }
 
     void autosaveRestoresEditsAfterKill()
