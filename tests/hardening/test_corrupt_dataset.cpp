@@ -146,7 +146,7 @@ private slots:
         writeFile(badNumber, bad);
         const QString empty = m_pred + QStringLiteral("/p19_ita_high_EMOTION100_060_whole.csv");
         writeFile(empty, {});
-        m_corrupt = {{cut, QStringLiteral("expected")}, {garbage, QString()}, {badNumber, QStringLiteral("0.5x0")}, {empty, QStringLiteral("empty")}};
+        m_corrupt = {{cut, QStringLiteral("expected")}, {garbage, QString()}, {badNumber, QStringLiteral("0.5x0")}, {empty, QStringLiteral("unrecognised format")}};
     }
 
     void batchLoaderListsTheCorruptFilesAndLoadsTheRest()
