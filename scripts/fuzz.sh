@@ -8,6 +8,7 @@
 #   scripts/fuzz.sh --time 300 fuzz_pth fuzz_gltf two targets, 5 minutes (or 10M runs) each
 #   scripts/fuzz.sh --runs 100000                 every target, 100k executions
 #   scripts/fuzz.sh fuzz_npy -- -only_ascii=1     extra libFuzzer flags after --
+#   scripts/fuzz.sh --no-build fuzz_npy           run the binaries as last built
 # Findings (crash-*, leak-*, timeout-*, oom-*) land in build/fuzz/findings/<target>/; reproduce one
 # with build/fuzz/fuzz/<target> FILE. New inputs go to build/fuzz/scratch/<target>, so the committed
 # corpus stays small: minimise into it by hand with
@@ -19,12 +20,14 @@ time_budget=1800
 runs_budget=10000000
 targets=()
 extra=()
+build_first=1
 while (($#)); do
   case "$1" in
     --time) time_budget="$2"; shift 2 ;;
     --runs) runs_budget="$2"; shift 2 ;;
+    --no-build) build_first=0; shift ;;
     --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,16p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) targets+=("$1"); shift ;;
   esac
 done
@@ -53,7 +56,7 @@ if [[ ! -f "$build/build.ninja" ]]; then
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DAUBS_BUILD_GUI=OFF -DAUBS_BUILD_TESTS=OFF -DAUBS_BUILD_BENCH=OFF -DAUBS_BUILD_FUZZERS=ON >/dev/null
 fi
-nice -n 19 cmake --build "$build" --target "${targets[@]}"
+((build_first == 0)) || nice -n 19 cmake --build "$build" --target "${targets[@]}"
 
 summary="$build/campaigns.tsv"
 [[ -f "$summary" ]] || printf 'date\ttarget\texecutions\tseconds\texec_per_s\tcov\tft\tcorpus\tfindings\n' >"$summary"

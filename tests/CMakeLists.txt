@@ -10,9 +10,12 @@ else()
   set(AUBS_TEST_TIMEOUT 600)
 endif()
 
-# aubs_add_test(NAME source.cpp... [LIBS lib...]) adds a QtTest executable and its CTest entry.
+# aubs_add_test(NAME source.cpp... [GUI] [LIBS lib...]) adds a QtTest executable and its CTest entry.
+# Tests that need neither the widgets, the studio nor VTK rendering (no GUI flag, no such LIBS) get
+# the label "headless" and belong to the target headless_tests: what the sanitizer CI step builds
+# and runs (.ci/run, docs/hardening.md).
 function(aubs_add_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "GUI" "" "LIBS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE aubs_core Qt6::Test ${ARG_LIBS})
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
@@ -22,6 +25,16 @@ function(aubs_add_test name)
     AUBS_SHARED_DIR="${AUBS_SHARED_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${AUBS_TEST_TIMEOUT})
+  set(gui ${ARG_GUI})
+  foreach(lib aubs_widgets aubs_studio_app aubs_render)
+    if(lib IN_LIST ARG_LIBS)
+      set(gui TRUE)
+    endif()
+  endforeach()
+  if(NOT gui)
+    set_tests_properties(${name} PROPERTIES LABELS headless)
+    set_property(GLOBAL APPEND PROPERTY AUBS_HEADLESS_TESTS ${name})
+  endif()
 endfunction()
 
 # One folder per area, mirroring core/ and widgets/.
@@ -30,3 +43,7 @@ foreach(area model io video align metrics infer avatar render report project ann
     add_subdirectory(${area})
   endif()
 endforeach()
+
+get_property(aubs_headless_tests GLOBAL PROPERTY AUBS_HEADLESS_TESTS)
+add_custom_target(headless_tests)
+add_dependencies(headless_tests ${aubs_headless_tests})

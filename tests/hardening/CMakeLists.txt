@@ -2,7 +2,7 @@
 aubs_add_test(test_broken_video test_broken_video.cpp)
 
 if(AUBS_BUILD_GUI)
-  aubs_add_test(test_crash_safe_work test_crash_safe_work.cpp)
+  aubs_add_test(test_crash_safe_work test_crash_safe_work.cpp GUI)
   target_compile_definitions(test_crash_safe_work PRIVATE AUBS_STUDIO_EXE="$<TARGET_FILE:aubs-studio>")
   add_dependencies(test_crash_safe_work aubs-studio)
 endif()
