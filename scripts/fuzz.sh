@@ -58,13 +58,18 @@ if [[ ! -f "$build/build.ninja" ]]; then
 fi
 ((build_first == 0)) || nice -n 19 cmake --build "$build" --target "${targets[@]}"
 
+# Crashes, sanitizer reports, leaks, hangs, memory blow-ups. (slow-unit-* files are not counted:
+# libFuzzer writes them for any input that took over 10 s of wall time, which CPU starvation alone
+# causes on a shared machine; rerun one to see its real time.)
+count_findings() { find "$1" -maxdepth 1 \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l; }
+
 summary="$build/campaigns.tsv"
 [[ -f "$summary" ]] || printf 'date\ttarget\texecutions\tseconds\texec_per_s\tcov\tft\tcorpus\tfindings\n' >"$summary"
 printf '%-22s %12s %8s %8s %7s %7s %7s %s\n' target executions seconds exec/s cov ft corpus findings
 for t in "${targets[@]}"; do
   corpus="$root/fuzz/corpus/$t" findings="$build/findings/$t" scratch="$build/scratch/$t" log="$build/logs/$t.log"
   mkdir -p "$corpus" "$findings" "$scratch" "$build/logs"
-  before=$(ls "$findings" | wc -l)
+  before=$(count_findings "$findings")
   start=$(date +%s)
   # -rss_limit_mb: a reader that allocates gigabytes for a few kB of input is a finding (the
   # readers refuse files larger than memory before allocating). -timeout: ASan + UBSan make every
@@ -80,7 +85,7 @@ for t in "${targets[@]}"; do
   cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<<"$last")
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<<"$last")
   corp=$(sed -n 's/.* corp: \([0-9]*\).*/\1/p' <<<"$last")
-  new=$(( $(ls "$findings" | wc -l) - before ))
+  new=$(( $(count_findings "$findings") - before ))
   printf '%-22s %12s %8s %8s %7s %7s %7s %s\n' "$t" "${execs:-?}" "$seconds" "${rate:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" "$new"
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$t" "${execs:-?}" "$seconds" "${rate:-?}" \
     "${cov:-?}" "${ft:-?}" "${corp:-?}" "$new" >>"$summary"
