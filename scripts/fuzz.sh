@@ -89,5 +89,5 @@ for t in "${targets[@]}"; do
   printf '%-22s %12s %8s %8s %7s %7s %7s %s\n' "$t" "${execs:-?}" "$seconds" "${rate:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" "$new"
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$t" "${execs:-?}" "$seconds" "${rate:-?}" \
     "${cov:-?}" "${ft:-?}" "${corp:-?}" "$new" >>"$summary"
-  ((new == 0)) || grep -E '^(==[0-9]+==ERROR|SUMMARY|.*runtime error)' "$log" | head -5 | sed 's/^/    /'
+  ((new == 0)) || grep -E '^(==[0-9]+==ERROR|SUMMARY|.*runtime error)' "$log" | head -5 | sed 's/^/    /' || true
 done
