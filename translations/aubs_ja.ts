@@ -737,7 +737,7 @@
     <name>aubs::AnnotationTableModel</name>
     <message>
         <source>Tier</source>
-        <translation type="unfinished">階層</translation>
+        <translation>ティア</translation>
     </message>
     <message>
         <source>Start (s)</source>
@@ -1139,7 +1139,7 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Tier</source>
-        <translation>階層</translation>
+        <translation>ティア</translation>
     </message>
     <message>
         <source>Label</source>
