@@ -5,53 +5,37 @@
 #include "core/annotation/metrics_windows.h"
 #include "core/annotation/recording_windows.h"
 #include "core/io/file_error.h"
-#include "core/io/format.h"
 
 #include <QDirIterator>
 #include <QFileInfo>
 #include <QPromise>
 #include <QThread>
+#include <limits>
+#include <tuple>
 
 namespace aubs {
 
-std::vector<LabelMetrics> labelMetrics(const metrics::PairedRecording &recording, const QStringList &predictionSets,
-                                       const QString &annotationFile, const metrics::MetricOptions &options)
+namespace {
+
+// One window set per label of every interval tier, attached to the recording so that
+// evaluatePairs scores the labels while it has the tracks in memory (each file is read once).
+// Returns (tier, label) per attached window set, in order.
+std::vector<std::pair<QString, QString>> attachLabelWindows(metrics::PairedRecording &recording, const QString &annotationFile)
 {
     const annotation::AnnotationSet set = annotation::readEaf(annotationFile);
-    const Track gt = readTrack(recording.groundTruth);
-    std::vector<std::pair<QString, Track>> predictions;
-    for (int s = 0; s < predictionSets.size(); ++s)
-        if (!recording.predictions.value(s).isEmpty())
-            predictions.emplace_back(predictionSets[s], readTrack(recording.predictions[s]));
-    // The annotations are on the ground truth's timeline (the .eaf of a take starts with it).
-    const double spanEnd = gt.endTime() + annotation::samplePeriod(gt);
-    std::vector<LabelMetrics> out;
+    constexpr double kAll = std::numeric_limits<double>::infinity();
+    std::vector<std::pair<QString, QString>> names;
     for (const annotation::Tier &tier : set.tiers) {
         if (tier.kind == annotation::TierKind::Point)
             continue;
         for (const QString &label : tier.labels()) {
-            const auto windows = annotation::evaluationWindows(set, {{tier.name, {label}}}, {}, gt.startTime(), spanEnd);
-            metrics::MetricOptions o = options;
-            o.align.intervals = annotation::toMetricsIntervals(windows);
-            if (o.align.intervals.empty())
-                continue;  // the label lies outside the recording: nothing to score
-            for (const auto &[name, prediction] : predictions) {
-                try {
-                    LabelMetrics m{tier.name, label, metrics::evaluate(gt, prediction, o)};
-                    m.metrics.channels.clear();
-                    m.metrics.key = recording.key;
-                    m.metrics.predictionSet = name;
-                    out.push_back(std::move(m));
-                } catch (const std::invalid_argument &) {
-                    // Shares no channel with the ground truth: the recording-level run reports it.
-                }
-            }
+            const auto windows = annotation::evaluationWindows(set, {{tier.name, {label}}}, {}, -kAll, kAll);
+            recording.labelWindows.emplace_back(QString::number(names.size()), annotation::toMetricsIntervals(windows));
+            names.emplace_back(tier.name, label);
         }
     }
-    return out;
+    return names;
 }
-
-namespace {
 
 void run(QPromise<DatasetBatch> &promise, const DatasetRequest &request, const std::shared_ptr<std::atomic_bool> &cancel)
 {
@@ -88,24 +72,39 @@ void run(QPromise<DatasetBatch> &promise, const DatasetRequest &request, const s
             cancel->store(true);
         if (cancel->load())
             break;
-        const std::vector<metrics::PairedRecording> part(
+        std::vector<metrics::PairedRecording> part(
             pairing.recordings.begin() + qsizetype(from),
             pairing.recordings.begin() + qsizetype(std::min(pairing.recordings.size(), from + chunk)));
-        metrics::RunResult result = metrics::evaluatePairs(part, pairing.predictionSets, request.options, control);
         DatasetBatch batch;
-        batch.recordings = std::move(result.recordings);
-        batch.failures = std::move(result.failures);
-        for (const metrics::PairedRecording &r : part) {
+        QHash<QString, std::vector<std::pair<QString, QString>>> labelNames;  // key -> (tier, label) per window set
+        for (metrics::PairedRecording &r : part) {
             const QString eaf = annotations.value(r.key.text);
-            if (eaf.isEmpty() || cancel->load())
+            if (eaf.isEmpty())
                 continue;
             try {
-                for (LabelMetrics &m : labelMetrics(r, pairing.predictionSets, eaf, request.options))
-                    batch.labels.push_back(std::move(m));
+                labelNames.insert(r.key.text, attachLabelWindows(r, eaf));
             } catch (const FileError &e) {
                 batch.failures.push_back({e.path(), e.toString()});
             }
         }
+        metrics::RunResult result = metrics::evaluatePairs(part, pairing.predictionSets, request.options, control);
+        for (metrics::RecordingMetrics &m : result.recordings) {
+            const auto &names = labelNames[m.key.text];
+            for (const metrics::LabelScores &l : m.labels) {
+                LabelMetrics lm;
+                std::tie(lm.tier, lm.label) = names.at(size_t(l.label.toInt()));
+                lm.metrics.key = m.key;
+                lm.metrics.predictionSet = m.predictionSet;
+                lm.metrics.groundTruthPath = m.groundTruthPath;
+                lm.metrics.predictionPath = m.predictionPath;
+                lm.metrics.frames = l.frames;
+                lm.metrics.overall = l.scores;
+                batch.labels.push_back(std::move(lm));
+            }
+            m.labels.clear();
+        }
+        batch.recordings = std::move(result.recordings);
+        batch.failures.insert(batch.failures.end(), result.failures.begin(), result.failures.end());
         promise.addResult(std::move(batch));
         promise.setProgressValue(int(from + part.size()));
     }

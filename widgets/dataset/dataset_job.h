@@ -44,11 +44,6 @@ struct DatasetRequest {
     int chunk = 32;          // recordings per streamed batch
 };
 
-// The metrics of one recording per label of every interval tier of its annotations. Throws
-// FileError for unreadable files.
-std::vector<LabelMetrics> labelMetrics(const metrics::PairedRecording &recording, const QStringList &predictionSets,
-                                       const QString &annotationFile, const metrics::MetricOptions &options);
-
 using DatasetJob = BackgroundJob<DatasetBatch>;
 DatasetJob startDatasetJob(DatasetRequest request);
 
