@@ -9,6 +9,9 @@
 #   scripts/fuzz.sh --runs 100000                 every target, 100k executions
 #   scripts/fuzz.sh fuzz_npy -- -only_ascii=1     extra libFuzzer flags after --
 #   scripts/fuzz.sh --no-build fuzz_npy           run the binaries as last built
+#   scripts/fuzz.sh --nice 0 fuzz_eaf             at another priority (a core of its own)
+# The CPU seconds column says how much of the time the fuzzer really ran: on a busy machine a
+# 30-minute campaign at nice 19 may get a fraction of a core.
 # Findings (crash-*, leak-*, timeout-*, oom-*) land in build/fuzz/findings/<target>/; reproduce one
 # with build/fuzz/fuzz/<target> FILE. New inputs go to build/fuzz/scratch/<target>, so the committed
 # corpus stays small: minimise into it by hand with
@@ -21,13 +24,15 @@ runs_budget=10000000
 targets=()
 extra=()
 build_first=1
+niceness=19
 while (($#)); do
   case "$1" in
     --time) time_budget="$2"; shift 2 ;;
     --runs) runs_budget="$2"; shift 2 ;;
     --no-build) build_first=0; shift ;;
+    --nice) niceness="$2"; shift 2 ;;
     --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,17p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    -h|--help) sed -n '2,20p' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) targets+=("$1"); shift ;;
   esac
 done
@@ -64,8 +69,8 @@ fi
 count_findings() { find "$1" -maxdepth 1 \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l; }
 
 summary="$build/campaigns.tsv"
-[[ -f "$summary" ]] || printf 'date\ttarget\texecutions\tseconds\texec_per_s\tcov\tft\tcorpus\tfindings\n' >"$summary"
-printf '%-22s %12s %8s %8s %7s %7s %7s %s\n' target executions seconds exec/s cov ft corpus findings
+[[ -f "$summary" ]] || printf 'date\ttarget\texecutions\tseconds\tcpu_seconds\texec_per_s\tcov\tft\tcorpus\tfindings\n' >"$summary"
+printf '%-22s %12s %8s %8s %8s %7s %7s %7s %s\n' target executions seconds cpu_s exec/s cov ft corpus findings
 for t in "${targets[@]}"; do
   corpus="$root/fuzz/corpus/$t" findings="$build/findings/$t" scratch="$build/scratch/$t" log="$build/logs/$t.log"
   mkdir -p "$corpus" "$findings" "$scratch" "$build/logs"
@@ -75,9 +80,11 @@ for t in "${targets[@]}"; do
   # readers refuse files larger than memory before allocating). -timeout: ASan + UBSan make every
   # input slower and nice 19 on a shared machine can starve the fuzzer for seconds (a 10 s limit
   # reported an input that takes 0.1 s), so 30 s per input means a real hang.
-  nice -n 19 "$build/fuzz/$t" -artifact_prefix="$findings/" -print_final_stats=1 -rss_limit_mb=2048 -timeout=30 \
+  TIMEFORMAT='%U %S'
+  { time nice -n "$niceness" "$build/fuzz/$t" -artifact_prefix="$findings/" -print_final_stats=1 -rss_limit_mb=2048 -timeout=30 \
     -max_len="$(max_len "$t")" -runs="$runs_budget" -max_total_time="$time_budget" "${extra[@]}" \
-    "$scratch" "$corpus" >"$log" 2>&1 || true
+    "$scratch" "$corpus" >"$log" 2>&1 || true; } 2>"$log.cpu"
+  cpu=$(awk '{ printf "%.0f", $1 + $2 }' "$log.cpu")
   seconds=$(( $(date +%s) - start ))
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
@@ -86,8 +93,8 @@ for t in "${targets[@]}"; do
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<<"$last")
   corp=$(sed -n 's/.* corp: \([0-9]*\).*/\1/p' <<<"$last")
   new=$(( $(count_findings "$findings") - before ))
-  printf '%-22s %12s %8s %8s %7s %7s %7s %s\n' "$t" "${execs:-?}" "$seconds" "${rate:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" "$new"
-  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$t" "${execs:-?}" "$seconds" "${rate:-?}" \
+  printf '%-22s %12s %8s %8s %8s %7s %7s %7s %s\n' "$t" "${execs:-?}" "$seconds" "${cpu:-?}" "${rate:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" "$new"
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$t" "${execs:-?}" "$seconds" "${cpu:-?}" "${rate:-?}" \
     "${cov:-?}" "${ft:-?}" "${corp:-?}" "$new" >>"$summary"
   ((new == 0)) || grep -E '^(==[0-9]+==ERROR|SUMMARY|.*runtime error)' "$log" | head -5 | sed 's/^/    /' || true
 done
