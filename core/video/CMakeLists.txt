@@ -1,2 +1,3 @@
 target_sources(aubs_core PRIVATE
-  frame_decoder.cpp)
+  frame_decoder.cpp
+  keyframe_index.cpp)

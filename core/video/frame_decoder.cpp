@@ -11,6 +11,15 @@ namespace aubs {
 
 namespace {
 
+// OpenCV's FFmpeg seek to frame n (cap_ffmpeg_impl.hpp, seek()) goes to the keyframe at or before
+// frame n - 16, then decodes forward to frame n - 1 inside the call. So a seek to a keyframe's
+// number + 16 lands on that keyframe and decodes 16 frames; a seek to a target less than 16 frames
+// after a keyframe decodes the whole GOP before it as well.
+constexpr int kOpenCvSeekLead = 16;
+// Without a keyframe index: read on up to this many frames rather than seek (decoding from the
+// previous keyframe costs about as much as a GOP of frames anyway).
+constexpr int kForwardWindow = 48;
+
 // The translation context of this file's messages (lupdate reads it from the macro).
 struct Text {
     Q_DECLARE_TR_FUNCTIONS(aubs::FrameDecoder)
@@ -44,7 +53,53 @@ DecodedFrame FrameDecoder::frameAt(double seconds)
     return frame(frameIndexAt(seconds));
 }
 
-DecodedFrame FrameDecoder::frame(int index)
+void FrameDecoder::setKeyframes(std::vector<int> keyframes)
+{
+    m_keyframes = std::move(keyframes);
+}
+
+int FrameDecoder::keyframeAtOrBefore(int index) const
+{
+    const auto after = std::upper_bound(m_keyframes.begin(), m_keyframes.end(), index);
+    return after == m_keyframes.begin() ? (m_keyframes.empty() ? -1 : 0) : *(after - 1);
+}
+
+int FrameDecoder::seekCost(int index) const
+{
+    if (m_keyframes.empty())
+        return kForwardWindow;
+    const int lead = index - keyframeAtOrBefore(index) >= kOpenCvSeekLead ? index : index - kOpenCvSeekLead;
+    return index - keyframeAtOrBefore(std::max(0, lead)) + 1;
+}
+
+bool FrameDecoder::readingOnIsCheaper(int from, int to) const
+{
+    return from < to && to - from <= seekCost(to);
+}
+
+int FrameDecoder::seekStart(int index) const
+{
+    // Landing on the target's own keyframe leaves the decoding after it to decodeTo, frame by
+    // frame, where it can be given up; handing OpenCV the target would decode all of it inside the
+    // seek call.
+    const int key = keyframeAtOrBefore(index);
+    return key >= 0 && index - key >= kOpenCvSeekLead ? key + kOpenCvSeekLead : index;
+}
+
+int FrameDecoder::framesToDecode(int index) const
+{
+    index = std::clamp(index, 0, m_info.frameCount - 1);
+    if (std::any_of(m_cache.begin(), m_cache.end(), [&](const DecodedFrame &f) { return f.index == index; }))
+        return 0;
+    return readingOnIsCheaper(m_lastDecoded, index) ? index - m_lastDecoded : seekCost(index);
+}
+
+bool FrameDecoder::leadsTo(int target, int later) const
+{
+    return later == target || readingOnIsCheaper(target, later);
+}
+
+DecodedFrame FrameDecoder::frame(int index, const GiveUp &giveUp)
 {
     index = std::clamp(index, 0, m_info.frameCount - 1);
     for (auto it = m_cache.begin(); it != m_cache.end(); ++it) {
@@ -54,7 +109,7 @@ DecodedFrame FrameDecoder::frame(int index)
             return m_cache.front();
         }
     }
-    DecodedFrame f = decodeTo(index);
+    DecodedFrame f = decodeTo(index, giveUp);
     if (f.isValid())
         remember(f);
     return f;
@@ -88,19 +143,16 @@ bool FrameDecoder::decodeNext(DecodedFrame *out)
     return true;
 }
 
-DecodedFrame FrameDecoder::decodeTo(int index)
+DecodedFrame FrameDecoder::decodeTo(int index, const GiveUp &giveUp)
 {
-    // Reading forward is cheaper than seeking when the target is near: decoding from the previous
-    // keyframe costs about as much as a GOP of frames anyway.
-    constexpr int kForwardWindow = 48;
     const int fps = std::max(1, int(std::lround(m_info.fps)));
     // Back-offs in frames before the target; the last one restarts from the very beginning.
     const int backoffs[] = {0, fps, 4 * fps, index};
     int lastSeen = -1;
     for (size_t attempt = 0; attempt < std::size(backoffs); ++attempt) {
-        const bool readOn = attempt == 0 && m_lastDecoded < index && index - m_lastDecoded <= kForwardWindow;
+        const bool readOn = attempt == 0 && readingOnIsCheaper(m_lastDecoded, index);
         if (!readOn) {
-            const int start = std::max(0, index - backoffs[attempt]);
+            const int start = attempt == 0 ? seekStart(index) : std::max(0, index - backoffs[attempt]);
             if (start == 0) {
                 m_capture.release();
                 openCapture(m_path, &m_capture);  // rewinding by reopening is exact for every codec
@@ -112,7 +164,7 @@ DecodedFrame FrameDecoder::decodeTo(int index)
         }
         DecodedFrame f;
         bool contiguous = false;  // this pass has decoded a frame before the target
-        while (decodeNext(&f)) {
+        while (!(giveUp && giveUp(index)) && decodeNext(&f)) {
             lastSeen = std::max(lastSeen, f.index);
             // The frame itself, or the first one after a gap in the numbering (variable frame rate).
             if (f.index == index || (f.index > index && contiguous)) {
@@ -123,11 +175,13 @@ DecodedFrame FrameDecoder::decodeTo(int index)
                 break;  // the seek landed after the target: back off further
             contiguous = true;
         }
+        if (giveUp && giveUp(index))
+            return {};
         if (contiguous && f.index < index && lastSeen >= 0) {
             // The stream ends before the declared frame count (common in AVI/WMV): trust the
             // stream, shrink the count and show its last frame.
             m_info.frameCount = lastSeen + 1;
-            return lastSeen < index ? frame(lastSeen) : DecodedFrame{};
+            return lastSeen < index ? frame(lastSeen, giveUp) : DecodedFrame{};
         }
     }
     return {};

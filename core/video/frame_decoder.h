@@ -6,10 +6,16 @@
 // AVI/WMV index quirks). So a seek goes to a point before the wanted frame and decodes forward,
 // checking each decoded frame's CAP_PROP_POS_MSEC, and backs off further when it overshot.
 // Reading forward from the current position (playback, small steps) never seeks.
+//
+// Given the keyframes (keyframe_index.h), a request is planned by what it costs: reading on from
+// the current position when no keyframe lies between, else a seek that lands on the target's
+// keyframe and decodes forward. The forward part can be abandoned between frames (GiveUp), so a
+// caller whose user has moved on does not wait for a frame nobody wants any more.
 
 #include "core/model/recording.h"
 
 #include <QString>
+#include <functional>
 #include <list>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
@@ -30,12 +36,26 @@ public:
 
     const VideoInfo &info() const { return m_info; }
 
+    // Asked between decoded frames while frame() works towards `target`: true makes frame() give
+    // up and return an invalid frame, leaving the decoder ready for the next call.
+    using GiveUp = std::function<bool(int target)>;
+
     // The frame shown at video time t (seconds since the first frame): the last frame whose
     // timestamp is <= t, clamped to the first and last frames.
     DecodedFrame frameAt(double seconds);
     // Frame by number (clamped to [0, frameCount - 1]).
-    DecodedFrame frame(int index);
+    DecodedFrame frame(int index, const GiveUp &giveUp = {});
     int frameIndexAt(double seconds) const;
+
+    // The keyframes' frame numbers, ascending (scanKeyframes). Without them a seek is planned
+    // with fixed windows, as if every keyframe were far away.
+    void setKeyframes(std::vector<int> keyframes);
+    bool hasKeyframes() const { return !m_keyframes.empty(); }
+    // About how many frames frame(index) would decode from where the decoder is now (0: cached).
+    int framesToDecode(int index) const;
+    // Whether, having decoded `target`, the decoder reaches `later` sooner by reading on than by
+    // seeking: then decoding `target` first is on the way to `later`, not a detour.
+    bool leadsTo(int target, int later) const;
 
     // Counters for benchmarks and tests.
     struct Stats {
@@ -47,8 +67,13 @@ public:
 
 private:
     bool decodeNext(DecodedFrame *out);  // grab + retrieve, timestamp read back from the decoder
-    DecodedFrame decodeTo(int index);
+    DecodedFrame decodeTo(int index, const GiveUp &giveUp);
     void remember(const DecodedFrame &f);
+    int keyframeAtOrBefore(int index) const;  // -1: no keyframes known
+    // Frames a seek to `index` decodes, counting the ones OpenCV decodes inside the seek.
+    int seekCost(int index) const;
+    bool readingOnIsCheaper(int from, int to) const;  // `from`: the last frame decoded
+    int seekStart(int index) const;  // the frame number to hand OpenCV's seek for `index`
 
     QString m_path;
     VideoInfo m_info;
@@ -56,6 +81,7 @@ private:
     int m_lastDecoded = -1;  // index of the frame the decoder returned last (-1: before the first)
     int m_cacheSize;
     std::list<DecodedFrame> m_cache;  // most recent first
+    std::vector<int> m_keyframes;
     Stats m_stats;
 };
 

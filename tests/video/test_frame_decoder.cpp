@@ -2,13 +2,27 @@
 // against the number each frame carries, and on the real face videos.
 #include "core/io/file_error.h"
 #include "core/video/frame_decoder.h"
+#include "core/video/keyframe_index.h"
 #include "test_support.h"
 #include "video_fixture.h"
 
 #include <QTemporaryDir>
 #include <QTest>
+#include <numeric>
 
 using namespace aubs;
+
+namespace {
+
+// A 160x120 numbered H.264 video at 30 fps, one GOP per 250 frames (x264's default through
+// OpenCV); empty when this FFmpeg cannot write H.264.
+QString longGopVideo(const QTemporaryDir &dir, int frames)
+{
+    const QString path = dir.filePath(QStringLiteral("long_gop_%1.mp4").arg(frames));
+    return test::writeNumberedVideo(path, "avc1", frames, 30.0, {160, 120}) ? path : QString();
+}
+
+}  // namespace
 
 class TestFrameDecoder : public QObject {
     Q_OBJECT
@@ -17,19 +31,23 @@ private slots:
     {
         QTest::addColumn<QString>("extension");
         QTest::addColumn<QString>("fourcc");
-        QTest::newRow("mp4 (MPEG-4 part 2)") << "mp4" << "mp4v";
-        QTest::newRow("mp4 (H.264)") << "mp4" << "avc1";
-        QTest::newRow("mkv (H.264)") << "mkv" << "H264";
-        QTest::newRow("avi (MJPEG)") << "avi" << "MJPG";
-        QTest::newRow("avi (Xvid)") << "avi" << "XVID";
-        QTest::newRow("wmv (WMV2)") << "wmv" << "WMV2";
-        QTest::newRow("mov (MPEG-4 part 2)") << "mov" << "mp4v";
+        QTest::addColumn<bool>("keyframes");  // seeks planned with the keyframe index, or without
+        const std::pair<const char *, const char *> formats[] = {
+            {"mp4 (MPEG-4 part 2)", "mp4 mp4v"}, {"mp4 (H.264)", "mp4 avc1"}, {"mkv (H.264)", "mkv H264"},
+            {"avi (MJPEG)", "avi MJPG"},         {"avi (Xvid)", "avi XVID"},  {"wmv (WMV2)", "wmv WMV2"},
+            {"mov (MPEG-4 part 2)", "mov mp4v"}};
+        for (const auto &[name, format] : formats)
+            for (bool keyframes : {false, true}) {
+                const QStringList parts = QString(format).split(' ');
+                QTest::newRow(qPrintable(QString(name) + (keyframes ? ", keyframe index" : ""))) << parts[0] << parts[1] << keyframes;
+            }
     }
 
     void randomAccess()
     {
         QFETCH(QString, extension);
         QFETCH(QString, fourcc);
+        QFETCH(bool, keyframes);
         QTemporaryDir dir;
         const QString path = dir.filePath("numbered." + extension);
         constexpr int kFrames = 150;
@@ -37,6 +55,10 @@ private slots:
         if (!test::writeNumberedVideo(path, fourcc.toLatin1().constData(), kFrames, kFps, {320, 240}))
             QSKIP(qPrintable("this FFmpeg cannot write " + fourcc));
         FrameDecoder decoder(path, 4);
+        if (keyframes) {
+            decoder.setKeyframes(scanKeyframes(path));
+            QVERIFY(decoder.hasKeyframes());
+        }
         QCOMPARE(decoder.info().width, 320);
         QVERIFY(std::abs(decoder.info().fps - kFps) < 0.01);
         QVERIFY2(std::abs(decoder.info().frameCount - kFrames) <= 1, qPrintable(QString::number(decoder.info().frameCount)));
@@ -68,6 +90,77 @@ private slots:
         decoder.frame(58);  // in the cache: no decoding
         QCOMPARE(decoder.stats().decodedFrames, 60);
         QVERIFY(decoder.stats().cacheHits >= 1);
+    }
+
+    void keyframeIndexFromPackets()
+    {
+        QTemporaryDir dir;
+        // Every MJPEG frame is a keyframe; x264 (FFmpeg's defaults through OpenCV) starts a GOP
+        // every 250 frames.
+        const QString mjpeg = dir.filePath("intra.avi");
+        QVERIFY(test::writeNumberedVideo(mjpeg, "MJPG", 40, 30.0, {160, 120}));
+        std::vector<int> all(40);
+        std::iota(all.begin(), all.end(), 0);
+        QCOMPARE(scanKeyframes(mjpeg), all);
+        const QString h264 = longGopVideo(dir, 300);
+        if (h264.isEmpty())
+            QSKIP("this FFmpeg cannot write H.264");
+        const std::vector<int> keys = scanKeyframes(h264);
+        QVERIFY2(keys.size() >= 2 && keys.size() < 10, qPrintable(QString::number(keys.size())));
+        QCOMPARE(keys.front(), 0);
+        QVERIFY(std::is_sorted(keys.begin(), keys.end()));
+        // The index is right when decoding from a keyframe needs nothing before it: a seek that
+        // lands on the second keyframe returns the frames after it without backing off.
+        FrameDecoder decoder(h264, 2);
+        decoder.setKeyframes(keys);
+        const int second = keys[1];
+        QCOMPARE(test::frameNumber(decoder.frame(second + 20).bgr), second + 20);
+        QCOMPARE(decoder.stats().seeks, 1);
+        QCOMPARE(decoder.stats().decodedFrames, 5);  // after the 16 OpenCV's seek decodes (not counted)
+        std::atomic<bool> cancel = true;
+        QVERIFY(scanKeyframes(h264, &cancel).empty());
+        QVERIFY(scanKeyframes(dir.filePath("absent.mp4")).empty());
+    }
+
+    void seeksArePlannedByCost()
+    {
+        QTemporaryDir dir;
+        const QString path = longGopVideo(dir, 300);
+        if (path.isEmpty())
+            QSKIP("this FFmpeg cannot write H.264");
+        FrameDecoder decoder(path, 2);
+        decoder.setKeyframes({0, 250});
+        QVERIFY(decoder.leadsTo(100, 100));
+        QVERIFY(decoder.leadsTo(100, 200));   // same GOP: reading on beats decoding 200 frames from 0
+        QVERIFY(!decoder.leadsTo(200, 100));  // behind
+        QVERIFY(!decoder.leadsTo(100, 290));  // 190 frames on, or 41 from the keyframe at 250
+        QVERIFY(decoder.leadsTo(240, 260));   // 20 on; a seek to 260 would start from 0 (OpenCV's lead)
+        QCOMPARE(decoder.framesToDecode(20), 21);
+        QCOMPARE(test::frameNumber(decoder.frame(20).bgr), 20);
+        QCOMPARE(decoder.framesToDecode(20), 0);     // cached
+        QCOMPARE(decoder.framesToDecode(200), 180);  // reading on
+        QCOMPARE(decoder.framesToDecode(280), 31);   // a seek to the keyframe at 250
+    }
+
+    void aDecodeIsGivenUpBetweenFrames()
+    {
+        QTemporaryDir dir;
+        const QString path = longGopVideo(dir, 200);
+        if (path.isEmpty())
+            QSKIP("this FFmpeg cannot write H.264");
+        FrameDecoder decoder(path, 2);
+        decoder.setKeyframes(scanKeyframes(path));
+        int asked = 0, otherTargets = 0;
+        const DecodedFrame given = decoder.frame(180, [&](int target) {
+            otherTargets += target != 180;
+            return ++asked > 10;
+        });
+        QVERIFY(!given.isValid());
+        QCOMPARE(otherTargets, 0);
+        QCOMPARE(decoder.stats().decodedFrames, 10);  // after the seek's 16, not the 164 to the target
+        // The decoder goes on from where it stopped: the next frame comes exact.
+        QCOMPARE(test::frameNumber(decoder.frame(100).bgr), 100);
+        QCOMPARE(test::frameNumber(decoder.frame(30).bgr), 30);
     }
 
     void realVideos_data()

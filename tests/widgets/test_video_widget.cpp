@@ -148,6 +148,36 @@ private slots:
         QVERIFY(c.bytes <= c.byteLimit);
     }
 
+    // A frame that takes a long decode is first answered with the nearest cached frame, marked as a
+    // stand-in, then exactly.
+    void aLongDecodeShowsTheNearestFrameFirst()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("long_gop.mp4");
+        QVERIFY(test::writeNumberedVideo(path, "avc1", 90, 30.0, {320, 240}));  // one GOP (x264: 250)
+        VideoWorker worker(path, 20 * 1024);  // a few frames around the cursor
+        struct Shown {
+            int index;
+            bool exact;
+        };
+        QList<Shown> shown;
+        connect(&worker, &VideoWorker::frameReady, this, [&](const QImage &image, int index, double, qint64, bool exact) {
+            shown.append({index, exact});
+            QCOMPARE(test::frameNumber(toMat(image)), index);  // a stand-in is a real frame too
+        });
+        worker.start();
+        worker.request(45 / 30.0, {320, 240});
+        QTRY_VERIFY_WITH_TIMEOUT(worker.cacheStats().complete, 20000);
+        QVERIFY2(worker.cacheStats().frames < 15, qPrintable(QString::number(worker.cacheStats().frames)));
+        shown.clear();
+        worker.request(60 / 30.0, {320, 240});  // beyond the cached span, within a second of it
+        QTRY_VERIFY_WITH_TIMEOUT(!shown.isEmpty() && shown.last().exact, 10000);
+        QCOMPARE(shown.size(), 2);
+        QVERIFY(!shown.first().exact);
+        QVERIFY2(shown.first().index > 45 && shown.first().index < 60, qPrintable(QString::number(shown.first().index)));
+        QCOMPARE(shown.last().index, 60);
+    }
+
     void outsideTheVideoShowsNoFrame()
     {
         QTemporaryDir dir;

@@ -26,6 +26,17 @@ DisplayFrameCache::Frame DisplayFrameCache::find(int index) const
     return {QImage(bgr.data, bgr.cols, bgr.rows, int(bgr.step), QImage::Format_BGR888).copy(), it->index, it->timestamp};
 }
 
+DisplayFrameCache::Frame DisplayFrameCache::nearest(int index, int maxDistance) const
+{
+    for (int d = 0; d <= maxDistance; ++d) {
+        if (m_frames.contains(index - d))
+            return find(index - d);  // the earlier one first: the picture as it was just before
+        if (m_frames.contains(index + d))
+            return find(index + d);
+    }
+    return {};
+}
+
 int DisplayFrameCache::capacity() const
 {
     if (m_frames.isEmpty())

@@ -38,6 +38,8 @@ public:
 
     // The frame, expanded (a null image when not held).
     Frame find(int index) const;
+    // The held frame nearest to `index` within maxDistance frames (a null image when none).
+    Frame nearest(int index, int maxDistance) const;
     bool contains(int index) const { return m_frames.contains(index); }
     void insert(const Frame &frame);
     // A frame the decoder could not deliver under its own number (past the real end of a stream

@@ -44,10 +44,11 @@ void VideoWidget::chooseTrack()
         if (!path.isEmpty()) {
             m_worker = std::make_unique<VideoWorker>(path);
             connect(m_worker.get(), &VideoWorker::frameReady, this,
-                    [this](const QImage &image, int index, double timestamp, qint64) {
+                    [this](const QImage &image, int index, double timestamp, qint64, bool exact) {
                         m_image = image;
                         m_shownIndex = index;
                         m_shownTimestamp = timestamp;
+                        m_shownIsExact = exact;
                         update();
                     });
             connect(m_worker.get(), &VideoWorker::failed, this, [this](const QString &message) {
@@ -127,8 +128,10 @@ void VideoWidget::paintEvent(QPaintEvent *)
     QString caption;
     if (outside)
         caption = t < 0 ? tr("The video starts in %1 s").arg(-t, 0, 'f', 2) : tr("The video has ended");
-    else
+    else if (m_shownIsExact)
         caption = tr("frame %1 / %2 · %3 s").arg(m_shownIndex).arg(v.frameCount).arg(m_shownTimestamp, 0, 'f', 3);
+    else
+        caption = tr("≈ frame %1 / %2 · %3 s, decoding the exact frame").arg(m_shownIndex).arg(v.frameCount).arg(m_shownTimestamp, 0, 'f', 3);
     const QRect box = p.fontMetrics().boundingRect(caption).adjusted(-5, -3, 5, 3);
     const QRect placed = box.translated(8 - box.left(), height() - 8 - box.bottom());
     p.fillRect(placed, QColor(0, 0, 0, 150));

@@ -45,6 +45,7 @@ private:
     QImage m_image;
     int m_shownIndex = -1;
     double m_shownTimestamp = 0.0;
+    bool m_shownIsExact = true;  // false: a stand-in while the exact frame is decoded
     QString m_error;
     bool m_wasOutside = true;
 };

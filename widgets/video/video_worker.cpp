@@ -2,9 +2,12 @@
 
 #include "core/io/file_error.h"
 #include "core/video/frame_decoder.h"
+#include "core/video/keyframe_index.h"
 #include "widgets/video/display_frame_cache.h"
 
 #include <QElapsedTimer>
+#include <QScopeGuard>
+#include <QtConcurrent/QtConcurrentRun>
 #include <opencv2/imgproc.hpp>
 #include <memory>
 
@@ -84,11 +87,23 @@ void VideoWorker::run()
         emit failed(e.toString());
         return;
     }
+    // The keyframe scan reads the file on the other core while this thread shows the first frames.
+    auto stopScan = std::make_shared<std::atomic<bool>>(false);
+    QFuture<std::vector<int>> keyframes = QtConcurrent::run([path = m_path, stopScan] { return scanKeyframes(path, stopScan.get()); });
+    const auto stopScanOnExit = qScopeGuard([&] { stopScan->store(true); });
+    // A decode is given up when the newest request does not lie on its way (latest wins, also
+    // inside a long decode), and at once when the thread is asked to stop.
+    const FrameDecoder::GiveUp giveUp = [&](int target) {
+        QMutexLocker lock(&m_mutex);
+        return m_stop || (m_pending && !decoder->leadsTo(target, decoder->frameIndexAt(m_seconds)));
+    };
     DisplayFrameCache cache(m_cacheBytes);
     CacheStats stats;
     stats.byteLimit = m_cacheBytes;
     const auto decodeIntoCache = [&](int index) -> DisplayFrameCache::Frame {
-        const DecodedFrame f = decoder->frame(index);
+        const DecodedFrame f = decoder->frame(index, giveUp);
+        if (!f.isValid() && giveUp(index))
+            return {};  // given up, not undecodable: asked again when wanted
         if (!f.isValid() || f.index != index) {
             cache.markUndecodable(index);
             if (!f.isValid())
@@ -98,9 +113,17 @@ void VideoWorker::run()
         cache.insert(frame);
         return frame;  // the decoder's own pixels: the cached copy is for the next time
     };
+    // A preview is worth its JPEG expansion (3 ms) only ahead of a decode of more than a few frames,
+    // and only from within a second of the target.
+    constexpr int kPreviewAfterFrames = 4;
+    const int previewDistance = std::max(1, int(std::lround(decoder->info().fps)));
     int lastIndex = -1;
     bool started = false;  // the cache fills only around a frame that was asked for
     for (;;) {
+        if (!decoder->hasKeyframes() && keyframes.isValid() && keyframes.isFinished()) {
+            decoder->setKeyframes(keyframes.result());
+            keyframes = {};
+        }
         double seconds;
         QSize size;
         qint64 requestedAt;
@@ -137,14 +160,22 @@ void VideoWorker::run()
         if (index == lastIndex)
             continue;  // already shown
         DisplayFrameCache::Frame frame = cache.find(index);
-        if (!frame.image.isNull())
+        if (!frame.image.isNull()) {
             ++stats.hits;
-        else
-            ++stats.misses, frame = decodeIntoCache(index);
+        } else {
+            ++stats.misses;
+            // A long decode (a seek into a GOP): meanwhile the nearest frame held, marked as such.
+            if (decoder->framesToDecode(index) > kPreviewAfterFrames) {
+                const DisplayFrameCache::Frame near = cache.nearest(index, previewDistance);
+                if (!near.image.isNull())
+                    emit frameReady(near.image, near.index, near.timestamp, requestedAt, false);
+            }
+            frame = decodeIntoCache(index);
+        }
         if (frame.image.isNull())
             continue;
         lastIndex = index;
-        emit frameReady(frame.image, frame.index, frame.timestamp, requestedAt);
+        emit frameReady(frame.image, frame.index, frame.timestamp, requestedAt, true);
     }
 }
 

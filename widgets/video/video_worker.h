@@ -10,6 +10,10 @@
 // cache is shown at once; it is the exact frame (found by its decoded timestamp like any other),
 // only already scaled. One thread and one decoder: a second one would compete for the same two
 // cores and seek the same stream twice.
+//
+// A request the decoder can only reach by a long decode (a seek into a long GOP) is answered twice:
+// first with the nearest cached frame, marked not exact, then with the exact frame. A decode under
+// way is given up as soon as a newer request does not lie on its way (FrameDecoder::GiveUp).
 
 #include <QImage>
 #include <QMutex>
@@ -46,7 +50,8 @@ public:
 
 signals:
     // requestedAtNs: QElapsedTimer-style monotonic time of the request this frame answers.
-    void frameReady(const QImage &image, int index, double timestamp, qint64 requestedAtNs);
+    // exact: false for a stand-in (the nearest cached frame) while the requested frame is decoded.
+    void frameReady(const QImage &image, int index, double timestamp, qint64 requestedAtNs, bool exact);
     void failed(const QString &message);
 
 protected:

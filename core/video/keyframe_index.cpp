@@ -1,0 +1,23 @@
+#include "core/video/keyframe_index.h"
+
+#include <opencv2/videoio.hpp>
+
+namespace aubs {
+
+std::vector<int> scanKeyframes(const QString &path, const std::atomic<bool> *cancel)
+{
+    cv::VideoCapture raw(path.toStdString(), cv::CAP_FFMPEG, {cv::CAP_PROP_FORMAT, -1});
+    // A backend that ignores the raw-mode request would decode every frame here instead.
+    if (!raw.isOpened() || raw.get(cv::CAP_PROP_FORMAT) != -1)
+        return {};
+    std::vector<int> keyframes;
+    for (int packet = 0; raw.grab(); ++packet) {
+        if (cancel && cancel->load(std::memory_order_relaxed))
+            return {};
+        if (raw.get(cv::CAP_PROP_LRF_HAS_KEY_FRAME) != 0)
+            keyframes.push_back(packet);
+    }
+    return keyframes;
+}
+
+}  // namespace aubs
