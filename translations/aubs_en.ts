@@ -1516,10 +1516,6 @@ Predictions: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>cannot open: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>invalid JSON at byte %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1545,10 +1541,6 @@ Predictions: %2</source>
 </context>
 <context>
     <name>aubs::RecoveryStore</name>
-    <message>
-        <source>cannot open: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
     <message>
         <source>not a readable recovery file (%1)</source>
         <translation type="unfinished"></translation>
@@ -1799,6 +1791,10 @@ Predictions: %2</source>
         <source>frame %1 / %2 · %3 s</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>≈ frame %1 / %2 · %3 s, decoding the exact frame</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>aubs::VtkGlWidget</name>
@@ -1823,10 +1819,6 @@ Predictions: %2</source>
     <name>aubs::annotation</name>
     <message>
         <source>There is no tier named &apos;%1&apos;.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>cannot open: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -1515,10 +1515,6 @@ Predictions: %2</source>
         <translation>書き込めません: %1</translation>
     </message>
     <message>
-        <source>cannot open: %1</source>
-        <translation>開けません: %1</translation>
-    </message>
-    <message>
         <source>invalid JSON at byte %1: %2</source>
         <translation>%1 バイト目の JSON が不正です: %2</translation>
     </message>
@@ -1544,10 +1540,6 @@ Predictions: %2</source>
 </context>
 <context>
     <name>aubs::RecoveryStore</name>
-    <message>
-        <source>cannot open: %1</source>
-        <translation>開けません: %1</translation>
-    </message>
     <message>
         <source>not a readable recovery file (%1)</source>
         <translation>読み取れない復元ファイルです（%1）</translation>
@@ -1798,6 +1790,10 @@ Predictions: %2</source>
         <source>frame %1 / %2 · %3 s</source>
         <translation>フレーム %1 / %2 · %3 秒</translation>
     </message>
+    <message>
+        <source>≈ frame %1 / %2 · %3 s, decoding the exact frame</source>
+        <translation>≈ フレーム %1 / %2 · %3 秒（正確なフレームをデコード中）</translation>
+    </message>
 </context>
 <context>
     <name>aubs::VtkGlWidget</name>
@@ -1823,10 +1819,6 @@ Predictions: %2</source>
     <message>
         <source>There is no tier named &apos;%1&apos;.</source>
         <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>cannot open: %1</source>
-        <translation type="unfinished">開けません: %1</translation>
     </message>
     <message>
         <source>cannot write: %1</source>
