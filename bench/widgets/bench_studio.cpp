@@ -342,9 +342,15 @@ void benchScrub(const QString &video, const QString &label, int stops, bool warm
         while (!videoWidget->worker()->cacheStats().complete && msSince(fill) < 60000)
             spin(20);
     const double fillSeconds = msSince(fill) / 1000;
-    std::vector<double> delivery;  // request to frame on the GUI thread, every frame of the gestures
+    std::vector<double> delivery;  // request to exact frame on the GUI thread, every frame of the gestures
+    int standIns = 0;              // nearest cached frames shown while an exact one was decoded
     QObject::connect(videoWidget->worker(), &VideoWorker::frameReady, videoWidget,
-                     [&](const QImage &, int, double, qint64 requestedAt) { delivery.push_back((monotonicNs() - requestedAt) / 1e6); });
+                     [&](const QImage &, int, double, qint64 requestedAt, bool exact) {
+                         if (exact)
+                             delivery.push_back((monotonicNs() - requestedAt) / 1e6);
+                         else
+                             ++standIns;
+                     });
     std::vector<double> catchUp;
     int wrongPixels = 0;
     for (int stop = 0; stop < stops; ++stop) {
@@ -367,8 +373,8 @@ void benchScrub(const QString &video, const QString &label, int stops, bool warm
     out << "scrub " << label << QStringLiteral(" (%1 Mbit/s)").arg(mbits, 0, 'f', 1) << (warm ? QStringLiteral(" (cache filled first: %1 s)").arg(fillSeconds, 0, 'f', 1) : " (cold)")
         << ", " << v.video->width << "x" << v.video->height << " with 52x2 curves, " << stops << " gestures: exact frame after "
         << fmt(stats(catchUp)) << ", p95 " << QString::number(p95, 'f', 1) << " ms; wrong number in pixels: " << wrongPixels
-        << "; " << cacheLine(videoWidget->worker()) << "\n  each frame from its request to the GUI thread: "
-        << fmt(stats(delivery)) << " (" << delivery.size() << " frames)\n";
+        << "; " << cacheLine(videoWidget->worker()) << "\n  each exact frame from its request to the GUI thread: "
+        << fmt(stats(delivery)) << " (" << delivery.size() << " frames; " << standIns << " stand-ins shown meanwhile)\n";
     out.flush();
 }
 
