@@ -6,7 +6,7 @@
 //  3. playback of a 60 fps recording (1080p 60 fps video, a real Live Link Face capture and two
 //     predictions): frames shown against frames due, and whether the clock keeps real time.
 // Run: xvfb-run -a build/release/bench/widgets/bench_studio [--quick] [--only curves|scrub|playback]
-//      [--videos DIR]
+//      [--content camera|noise] [--videos DIR]
 #include "core/project/project.h"
 #include "core/model/vocabulary.h"
 #include "widgets/curves/curves_widget.h"
@@ -468,7 +468,12 @@ int main(int argc, char **argv)
     const QString videos = videosAt > 0 && videosAt + 1 < args.size() ? args[videosAt + 1] : temporary.path();
     const cv::Size hd(1920, 1080);
     const int stops = quick ? 6 : 20;
+    // --content camera|noise: one of the two scrubbing videos only.
+    const int contentAt = int(args.indexOf(QStringLiteral("--content")));
+    const QString onlyContent = contentAt > 0 && contentAt + 1 < args.size() ? args[contentAt + 1] : QString();
     for (Content content : {Content::Camera, Content::Noise}) {
+        if (!onlyContent.isEmpty() && onlyContent != (content == Content::Camera ? QLatin1String("camera") : QLatin1String("noise")))
+            continue;
         const QString label = content == Content::Camera ? QStringLiteral("camera-like H.264") : QStringLiteral("full-frame noise H.264");
         if (!wanted("scrub"))
             break;

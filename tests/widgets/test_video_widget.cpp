@@ -3,6 +3,7 @@
 #include "core/project/project.h"
 #include "video_fixture.h"
 #include "widgets/session/session.h"
+#include "widgets/video/display_frame_cache.h"
 #include "widgets/video/video_widget.h"
 #include "widgets/video/video_worker.h"
 
@@ -176,6 +177,30 @@ private slots:
         QVERIFY(!shown.first().exact);
         QVERIFY2(shown.first().index > 45 && shown.first().index < 60, qPrintable(QString::number(shown.first().index)));
         QCOMPARE(shown.last().index, 60);
+    }
+
+    // The cache fills ahead of the cursor first, then behind it from the far end, each stretch in
+    // ascending order so the decoder reads forward through it (a stretch behind costs one seek).
+    // Filling nearest first on both sides in rings was measured and is slower to the same frames
+    // in long GOPs: every ring behind seeks and decodes from the same keyframe again.
+    void cacheFillsAheadThenBehind()
+    {
+        DisplayFrameCache cache(1ll << 30);
+        cache.setDisplaySize({32, 18});
+        cache.setCursor(200);
+        QImage image(32, 18, QImage::Format_BGR888);
+        image.fill(Qt::gray);
+        QList<int> order;
+        for (int next; (next = cache.nextToFill(400)) >= 0 && order.size() <= 400;) {
+            order << next;
+            cache.insert({image, next, next / 30.0});
+        }
+        QList<int> expected;
+        for (int i = 200; i < 400; ++i)
+            expected << i;
+        for (int i = 0; i < 200; ++i)
+            expected << i;
+        QCOMPARE(order, expected);
     }
 
     void outsideTheVideoShowsNoFrame()
