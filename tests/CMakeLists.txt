@@ -10,12 +10,17 @@ else()
   set(AUBS_TEST_TIMEOUT 600)
 endif()
 
-# aubs_add_test(NAME source.cpp... [GUI] [LIBS lib...]) adds a QtTest executable and its CTest entry.
-# Tests that need neither the widgets, the studio nor VTK rendering (no GUI flag, no such LIBS) get
-# the label "headless" and belong to the target headless_tests: what the sanitizer CI step builds
-# and runs (.ci/run, docs/hardening.md).
+# aubs_add_test(NAME source.cpp... [GUI] [VTK_RENDER] [LIBS lib...]) adds a QtTest executable and
+# its CTest entry. Tests that need neither the widgets, the studio nor VTK rendering (no GUI flag,
+# no such LIBS) get the label "headless" and belong to the target headless_tests (.ci/run runs
+# them under the sanitizers with the strictest options, then the rest; docs/hardening.md).
+# VTK_RENDER: the test renders with VTK through Mesa's llvmpipe. Under the sanitizers its leak
+# check is off: VTK and Mesa keep blocks until the process ends whose callers LeakSanitizer cannot
+# name (Debian builds both without frame pointers, and llvmpipe calls from JIT-compiled code), so
+# they could only be hidden with suppressions broad enough to hide our own leaks too. ASan's other
+# checks and UBSan stay on.
 function(aubs_add_test name)
-  cmake_parse_arguments(ARG "GUI" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "GUI;VTK_RENDER" "" "LIBS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE aubs_core Qt6::Test ${ARG_LIBS})
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
@@ -25,6 +30,9 @@ function(aubs_add_test name)
     AUBS_SHARED_DIR="${AUBS_SHARED_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${AUBS_TEST_TIMEOUT})
+  if(ARG_VTK_RENDER AND AUBS_SANITIZE)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+  endif()
   set(gui ${ARG_GUI})
   foreach(lib aubs_widgets aubs_studio_app aubs_render)
     if(lib IN_LIST ARG_LIBS)

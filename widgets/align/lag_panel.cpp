@@ -231,6 +231,13 @@ LagPanel::LagPanel(Session &session, QWidget *parent)
     restoreViewSettings();
 }
 
+LagPanel::~LagPanel()
+{
+    // The offset box, when it has the focus, emits editingFinished as ~QWidget hides the panel;
+    // by then this is no longer a LagPanel (UBSan: member call on a destroyed object).
+    m_offset->disconnect(this);
+}
+
 void LagPanel::restoreViewSettings()
 {
     // The choices are kept by name (track names and channel pairs survive reordering); a name

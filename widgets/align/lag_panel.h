@@ -29,6 +29,7 @@ class LagPanel : public QWidget {
     Q_OBJECT
 public:
     explicit LagPanel(Session &session, QWidget *parent = nullptr);
+    ~LagPanel() override;
 
     // The controls and actions, for scripts and tests; each action returns false and shows why
     // in the panel when it cannot run.

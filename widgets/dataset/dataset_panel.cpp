@@ -156,15 +156,20 @@ DatasetPanel::DatasetPanel(Session &session, QWidget *parent)
         m_filter->setText(t);
         updateSummary();
     });
-    const auto byValue = [this](QComboBox *box, void (DatasetFilter::*set)(const QString &)) {
-        connect(box, &QComboBox::currentIndexChanged, this, [this, box, set] {
-            (m_filter->*set)(box->currentData().toString());
-            updateSummary();
-        });
-    };
-    byValue(m_participant, &DatasetFilter::setParticipant);
-    byValue(m_volume, &DatasetFilter::setVolume);
-    byValue(m_script, &DatasetFilter::setScript);
+    // (Plain lambdas: with a captured pointer to DatasetFilter's setters, GCC 12's UBSan reported a
+    // misaligned `this` inside the slot, though the filter worked in the tests without sanitizers.)
+    connect(m_participant, &QComboBox::currentIndexChanged, this, [this] {
+        m_filter->setParticipant(m_participant->currentData().toString());
+        updateSummary();
+    });
+    connect(m_volume, &QComboBox::currentIndexChanged, this, [this] {
+        m_filter->setVolume(m_volume->currentData().toString());
+        updateSummary();
+    });
+    connect(m_script, &QComboBox::currentIndexChanged, this, [this] {
+        m_filter->setScript(m_script->currentData().toString());
+        updateSummary();
+    });
     m_summaryTimer.setSingleShot(true);
     m_summaryTimer.setInterval(250);
     connect(&m_summaryTimer, &QTimer::timeout, this, &DatasetPanel::updateSummary);
