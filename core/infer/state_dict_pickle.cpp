@@ -78,6 +78,21 @@ public:
     {
     }
 
+    // A pickle can build a list or dict that holds itself (BINGET it, then APPEND it to itself);
+    // shared_ptr alone would never free such a cycle (fuzz_pth found one). So every container the
+    // machine built is emptied when the machine goes, cycles or not; the caller reads the result
+    // while the machine lives.
+    ~Machine()
+    {
+        for (const std::weak_ptr<Value> &c : m_containers)
+            if (const ValuePtr v = c.lock()) {
+                v->items.clear();
+                v->entries.clear();
+            }
+    }
+    Machine(const Machine &) = delete;
+    Machine &operator=(const Machine &) = delete;
+
     ValuePtr run();
 
 private:
@@ -118,6 +133,12 @@ private:
     {
         auto v = std::make_shared<Value>();
         v->kind = kind;
+        return v;
+    }
+    ValuePtr makeContainer(Value::Kind kind)  // a list or dict: items can be added after creation
+    {
+        ValuePtr v = make(kind);
+        m_containers.push_back(v);
         return v;
     }
     static ValuePtr makeInt(qint64 i)
@@ -203,6 +224,7 @@ private:
     std::vector<ValuePtr> m_stack;
     std::vector<size_t> m_marks;
     QHash<quint32, ValuePtr> m_memo;
+    std::vector<std::weak_ptr<Value>> m_containers;
 };
 
 std::vector<qint64> Machine::intTuple(const ValuePtr &v, const char *what)
@@ -243,7 +265,7 @@ ValuePtr Machine::reduce(const ValuePtr &callable, const ValuePtr &args)
     if (callable->text == kOrderedDict) {
         if (!a.empty())
             fail(tr("OrderedDict called with arguments"));
-        return make(Value::Kind::Dict);
+        return makeContainer(Value::Kind::Dict);
     }
     if (callable->text == kRebuildTensor) {
         // (storage, storage_offset, size, stride, requires_grad, backward_hooks[, metadata])
@@ -332,8 +354,8 @@ ValuePtr Machine::run()
             push(tuple(std::move(items)));
             break;
         }
-        case ']': push(make(Value::Kind::List)); break;  // EMPTY_LIST
-        case '}': push(make(Value::Kind::Dict)); break;  // EMPTY_DICT
+        case ']': push(makeContainer(Value::Kind::List)); break;  // EMPTY_LIST
+        case '}': push(makeContainer(Value::Kind::Dict)); break;  // EMPTY_DICT
         case 'a': {                                      // APPEND
             ValuePtr item = pop();
             appendItems(*top(), {item});
@@ -409,7 +431,8 @@ ValuePtr Machine::run()
 std::vector<std::pair<QString, TensorRef>> unpickleStateDict(const QByteArray &pickle, const QString &path,
                                                              const QString &entry)
 {
-    const ValuePtr root = Machine(pickle, path, entry).run();
+    Machine machine(pickle, path, entry);  // alive until the result is read (~Machine empties it)
+    const ValuePtr root = machine.run();
     if (root->kind != Value::Kind::Dict)
         throw FileError(path, tr("%1 holds a %2, not a state_dict (a dict of tensors)").arg(entry, kindName(root->kind)));
     std::vector<std::pair<QString, TensorRef>> out;

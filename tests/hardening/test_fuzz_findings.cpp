@@ -4,6 +4,7 @@
 // in-memory glTF entry the fuzzer uses behaves like the file entry.
 
 #include "core/avatar/gltf_loader.h"
+#include "core/infer/state_dict_pickle.h"
 #include "core/io/file_error.h"
 #include "test_support.h"
 
@@ -61,6 +62,30 @@ private slots:
             fromFile = e.toString();
         }
         QCOMPARE(fromFile, message);
+    }
+
+    // fuzz_pth, LeakSanitizer: a list or dict that holds itself (memo, then APPEND/SETITEMS of
+    // itself) was a shared_ptr cycle nobody freed. Refused as before, and now freed: the sanitizer
+    // step of .ci/run fails this test if the cycle leaks again.
+    void pthFindings_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("list holding itself") << "pth_list_holds_itself.pkl" << "holds a list, not a state_dict";
+        QTest::newRow("dict holding itself") << "pth_dict_holds_itself.pkl" << "k is a dict, not a tensor";
+    }
+    void pthFindings()
+    {
+        QFETCH(QString, file);
+        QFETCH(QString, expected);
+        const QString path = test::dataPath(QStringLiteral("hardening/") + file);
+        try {
+            (void)infer::unpickleStateDict(bytesOf(path), path, QStringLiteral("archive/data.pkl"));
+            QFAIL("a recursive structure was accepted as a state_dict");
+        } catch (const FileError &e) {
+            QCOMPARE(e.path(), path);
+            QVERIFY2(e.toString().contains(expected), qPrintable(e.toString()));
+        }
     }
 
     void gltfSeedsLoadFromBytes_data()
