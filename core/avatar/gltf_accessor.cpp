@@ -39,6 +39,15 @@ float componentAsFloat(const unsigned char *p, int type, bool normalized)
     }
 }
 
+// Indices, dense or sparse, are unsigned bytes, shorts or ints in glTF. componentAsIndex reads
+// only those; any other type must be refused before it (a signed byte read as 4 bytes overran the
+// buffer: fuzz_gltf).
+bool isIndexType(int type)
+{
+    return type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
+           type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+}
+
 uint32_t componentAsIndex(const unsigned char *p, int type)
 {
     switch (type) {
@@ -125,7 +134,11 @@ bool AccessorReader::sparseOnly(int index, std::vector<uint32_t> &indices, std::
     const size_t count = size_t(std::max(a.sparse.count, 0));
     const int indexBytes = tinygltf::GetComponentSizeInBytes(uint32_t(a.sparse.indices.componentType));
     const int componentBytes = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
-    if (indexBytes <= 0 || componentBytes <= 0)
+    if (!isIndexType(a.sparse.indices.componentType))
+        throw FileError(m_path, QStringLiteral("%1: sparse indices of component type %2; glTF allows unsigned "
+                                               "bytes, shorts or ints (5121, 5123, 5125)")
+                                    .arg(name(index)).arg(a.sparse.indices.componentType));
+    if (componentBytes <= 0)
         throw FileError(m_path, QStringLiteral("%1: sparse accessor with an invalid component type").arg(name(index)));
     size_t stride = 0;
     const unsigned char *ip = viewData(a.sparse.indices.bufferView, size_t(a.sparse.indices.byteOffset), count,
@@ -154,10 +167,7 @@ std::vector<uint32_t> AccessorReader::indices(int index) const
 {
     const tinygltf::Accessor &a = accessor(index);
     const int bytes = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
-    if (a.type != TINYGLTF_TYPE_SCALAR ||
-        (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-         a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-         a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+    if (a.type != TINYGLTF_TYPE_SCALAR || !isIndexType(a.componentType))
         throw FileError(m_path, QStringLiteral("%1 is used as indices but is not a scalar of unsigned integers").arg(name(index)));
     std::vector<uint32_t> out(a.count);
     if (a.bufferView >= 0) {

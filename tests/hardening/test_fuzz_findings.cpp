@@ -40,6 +40,8 @@ private slots:
         QTest::addColumn<QString>("expected");  // in the FileError's message; empty: loads
         // fuzz_gltf, UBSan: memcpy from the null data of an empty accessor (toVec3, an empty NORMAL).
         QTest::newRow("empty NORMAL accessor") << "gltf_empty_accessor.gltf" << "NORMAL has 0 elements, POSITION 9";
+        // fuzz_gltf, ASan: heap-buffer-overflow reading sparse indices of signed bytes as 4-byte ints.
+        QTest::newRow("signed sparse indices") << "gltf_signed_sparse_indices.gltf" << "sparse indices of component type 5120";
     }
     void gltfFindings()
     {
