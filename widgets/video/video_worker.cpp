@@ -164,10 +164,12 @@ void VideoWorker::run()
             ++stats.hits;
         } else {
             ++stats.misses;
-            // A long decode (a seek into a GOP): meanwhile the nearest frame held, marked as such.
+            // A long decode (a seek into a GOP): meanwhile the nearest frame held, marked as such,
+            // if it is nearer than the frame on screen (in playback it rarely is: no use showing
+            // the last frame again).
             if (decoder->framesToDecode(index) > kPreviewAfterFrames) {
                 const DisplayFrameCache::Frame near = cache.nearest(index, previewDistance);
-                if (!near.image.isNull())
+                if (!near.image.isNull() && (lastIndex < 0 || std::abs(near.index - index) < std::abs(lastIndex - index)))
                     emit frameReady(near.image, near.index, near.timestamp, requestedAt, false);
             }
             frame = decodeIntoCache(index);
