@@ -156,7 +156,7 @@ private slots:
         QTemporaryDir dir;
         const QString path = dir.filePath("long_gop.mp4");
         QVERIFY(test::writeNumberedVideo(path, "avc1", 90, 30.0, {320, 240}));  // one GOP (x264: 250)
-        VideoWorker worker(path, 20 * 1024);  // a few frames around the cursor
+        VideoWorker worker(path, 60 * 1024);  // a few frames around the cursor (a 320x240 frame: ~5 kB)
         struct Shown {
             int index;
             bool exact;
@@ -169,14 +169,16 @@ private slots:
         worker.start();
         worker.request(45 / 30.0, {320, 240});
         QTRY_VERIFY_WITH_TIMEOUT(worker.cacheStats().complete, 20000);
-        QVERIFY2(worker.cacheStats().frames < 15, qPrintable(QString::number(worker.cacheStats().frames)));
+        // Fewer than 30 frames held: two thirds of them ahead of 45 end before frame 65.
+        const int held = worker.cacheStats().frames;
+        QVERIFY2(held >= 3 && held < 30, qPrintable(QString::number(held)));
         shown.clear();
-        worker.request(60 / 30.0, {320, 240});  // beyond the cached span, within a second of it
+        worker.request(75 / 30.0, {320, 240});  // beyond the cached span, within a second of it
         QTRY_VERIFY_WITH_TIMEOUT(!shown.isEmpty() && shown.last().exact, 10000);
         QCOMPARE(shown.size(), 2);
-        QVERIFY(!shown.first().exact);
-        QVERIFY2(shown.first().index > 45 && shown.first().index < 60, qPrintable(QString::number(shown.first().index)));
-        QCOMPARE(shown.last().index, 60);
+        QVERIFY(!shown.first().exact);  // nearer to 75 than the 45 on screen
+        QVERIFY2(shown.first().index > 45 && shown.first().index < 75, qPrintable(QString::number(shown.first().index)));
+        QCOMPARE(shown.last().index, 75);
     }
 
     // The cache fills ahead of the cursor first, then behind it from the far end, each stretch in
