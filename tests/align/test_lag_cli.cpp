@@ -2,12 +2,12 @@
 // numbers SciPy computed for the same files, the batch table's layout, pairing, outliers,
 // sharding, the corrected-pair export, and bad input.
 
+#include "cli_support.h"
 #include "lag_fixtures.h"
 
 #include "core/io/format.h"
 
 #include <QDir>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -15,18 +15,9 @@ using namespace aubs;
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out, err;
-};
-
-Run aubsLag(const QStringList &args)
+test::CliRun aubsLag(const QStringList &args)
 {
-    QProcess p;
-    p.start(QStringLiteral(AUBS_CLI), QStringList{QStringLiteral("lag")} + args);
-    if (!p.waitForFinished(120000))
-        qFatal("aubs lag did not finish");
-    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+    return test::runAubs(QStringList{QStringLiteral("lag")} + args);
 }
 
 QString pairsDir(const QString &side)
@@ -73,7 +64,7 @@ void TestLagCli::singlePairJsonMatchesScipy()
     QFETCH(QJsonObject, pair);
     const QString of = test::dataPath(QStringLiteral("align/") + pair[QStringLiteral("openface")].toString());
     const QString ar = test::dataPath(QStringLiteral("align/") + pair[QStringLiteral("arkit")].toString());
-    const Run r = aubsLag({QStringLiteral("--openface"), of, QStringLiteral("--arkit"), ar, QStringLiteral("--json")});
+    const test::CliRun r = aubsLag({QStringLiteral("--openface"), of, QStringLiteral("--arkit"), ar, QStringLiteral("--json")});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     const QJsonObject j = QJsonDocument::fromJson(r.out).object();
     QCOMPARE(j[QStringLiteral("max_lag")].toInt(), pair[QStringLiteral("max_lag")].toInt());
@@ -89,7 +80,7 @@ void TestLagCli::singlePairJsonMatchesScipy()
 void TestLagCli::singlePairTextNamesTheFigures()
 {
     const QJsonObject pair = test::loadFixture(QStringLiteral("pairs_expected.json"))[QStringLiteral("pairs")].toArray().first().toObject();
-    const Run r = aubsLag({QStringLiteral("--openface"), test::dataPath(QStringLiteral("align/") + pair[QStringLiteral("openface")].toString()),
+    const test::CliRun r = aubsLag({QStringLiteral("--openface"), test::dataPath(QStringLiteral("align/") + pair[QStringLiteral("openface")].toString()),
                            QStringLiteral("--arkit"), test::dataPath(QStringLiteral("align/") + pair[QStringLiteral("arkit")].toString())});
     QCOMPARE(r.exitCode, 0);
     for (const char *word : {"max_lag", "delay_s", "max_corr", "offset_s", "fps"})
@@ -102,7 +93,7 @@ void TestLagCli::timedMethodFindsTheKnownOffset()
     for (const QJsonValue &p : test::loadFixture(QStringLiteral("pairs_expected.json"))[QStringLiteral("pairs")].toArray()) {
         const QString of = test::dataPath(QStringLiteral("align/") + p[QStringLiteral("openface")].toString());
         const QString ar = test::dataPath(QStringLiteral("align/") + p[QStringLiteral("arkit")].toString());
-        const Run r = aubsLag({QStringLiteral("--openface"), of, QStringLiteral("--arkit"), ar, QStringLiteral("--json"),
+        const test::CliRun r = aubsLag({QStringLiteral("--openface"), of, QStringLiteral("--arkit"), ar, QStringLiteral("--json"),
                                QStringLiteral("--method"), QStringLiteral("ncc-time"), QStringLiteral("--max-lag-s"), QStringLiteral("2")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject j = QJsonDocument::fromJson(r.out).object();
@@ -120,7 +111,7 @@ void TestLagCli::batchTableHasThePapersLayout()
 {
     QTemporaryDir tmp;
     const QString out = tmp.filePath(QStringLiteral("lag.csv"));
-    const Run r = aubsLag({QStringLiteral("--openface-dir"), pairsDir(QStringLiteral("openface")), QStringLiteral("--arkit-dir"),
+    const test::CliRun r = aubsLag({QStringLiteral("--openface-dir"), pairsDir(QStringLiteral("openface")), QStringLiteral("--arkit-dir"),
                            pairsDir(QStringLiteral("arkit")), QStringLiteral("--out"), out, QStringLiteral("--jobs"), QStringLiteral("2")});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     QVERIFY2(r.err.contains("unpaired OpenFace file") && r.err.contains("EMOTION100_099"), r.err.constData());
@@ -155,7 +146,7 @@ void TestLagCli::shardsSplitTheTable()
     int total = 0;
     for (int k = 1; k <= 2; ++k) {
         const QString out = tmp.filePath(QStringLiteral("lag%1.csv").arg(k));
-        const Run r = aubsLag({QStringLiteral("--openface-dir"), pairsDir(QStringLiteral("openface")), QStringLiteral("--arkit-dir"),
+        const test::CliRun r = aubsLag({QStringLiteral("--openface-dir"), pairsDir(QStringLiteral("openface")), QStringLiteral("--arkit-dir"),
                                pairsDir(QStringLiteral("arkit")), QStringLiteral("--out"), out, QStringLiteral("--shard"),
                                QStringLiteral("%1/2").arg(k)});
         QVERIFY2(r.exitCode == 0, r.err.constData());
@@ -172,7 +163,7 @@ void TestLagCli::shardsSplitTheTable()
 void TestLagCli::exportWritesThePapersCorrectedPairs()
 {
     QTemporaryDir tmp;
-    const Run r = aubsLag({QStringLiteral("--openface-dir"), pairsDir(QStringLiteral("openface")), QStringLiteral("--arkit-dir"),
+    const test::CliRun r = aubsLag({QStringLiteral("--openface-dir"), pairsDir(QStringLiteral("openface")), QStringLiteral("--arkit-dir"),
                            pairsDir(QStringLiteral("arkit")), QStringLiteral("--out"), tmp.filePath(QStringLiteral("lag.csv")),
                            QStringLiteral("--export-aligned"), tmp.filePath(QStringLiteral("aligned"))});
     QVERIFY2(r.exitCode == 0, r.err.constData());
@@ -202,7 +193,7 @@ void TestLagCli::exportWritesThePapersCorrectedPairs()
 
 void TestLagCli::badInputIsReported()
 {
-    Run r = aubsLag({QStringLiteral("--openface"), QStringLiteral("/nonexistent.csv"), QStringLiteral("--arkit"), QStringLiteral("/nonexistent2.csv")});
+    test::CliRun r = aubsLag({QStringLiteral("--openface"), QStringLiteral("/nonexistent.csv"), QStringLiteral("--arkit"), QStringLiteral("/nonexistent2.csv")});
     QCOMPARE(r.exitCode, 2);
     QVERIFY(r.err.contains("nonexistent.csv"));
     r = aubsLag({QStringLiteral("--method"), QStringLiteral("best")});

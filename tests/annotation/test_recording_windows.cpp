@@ -78,7 +78,7 @@ private slots:
         QVERIFY(m_dir.isValid());
         for (const char *sub : {"gt", "pred", "eaf"})
             QVERIFY(QDir(m_dir.path()).mkpath(QLatin1String(sub)));
-        for (const QString key : {QStringLiteral("p1!high!s1"), QStringLiteral("p2!low!s2")}) {
+        for (const QString &key : {QStringLiteral("p1!high!s1"), QStringLiteral("p2!low!s2")}) {
             writeCsv(m_dir.filePath(QStringLiteral("gt/%1.csv").arg(key)), false);
             writeCsv(m_dir.filePath(QStringLiteral("pred/_pred_%1.csv").arg(key)), true);
         }

@@ -3,6 +3,7 @@
 // The batch loader, `aubs lag` and `aubs metrics` must each name every corrupt file with its
 // error and process all the others.
 
+#include "cli_support.h"
 #include "core/align/lag_table.h"
 #include "core/io/batch_loader.h"
 #include "core/model/vocabulary.h"
@@ -14,7 +15,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -27,6 +27,7 @@ const char *const kVolumes[] = {"high", "low", "normal"};
 constexpr int kRecordings = kParticipants * 3 * kScripts;  // 3,780
 constexpr int kOpenFaceRows = 30;                          // 1 s at 30 fps
 constexpr int kArkitRows = 60;                             // 1 s at 60 fps
+constexpr int kCliTimeoutMs = 900000;  // 3,780 files read under ASan on 2 cores
 
 struct Key {
     QString participant, volume, script;
@@ -78,20 +79,6 @@ QByteArray liveLinkFaceCsv()
         out += '\n';
     }
     return out;
-}
-
-struct Run {
-    int code = -1;
-    QByteArray out, err;
-};
-
-Run runAubs(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(AUBS_CLI), args);
-    if (!p.waitForFinished(900000))
-        qFatal("aubs %s did not finish", qPrintable(args.join(QLatin1Char(' '))));
-    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
 }
 
 }  // namespace
@@ -176,9 +163,9 @@ private slots:
     void lagTableNamesTheCorruptPairs()
     {
         const QString table = m_dir.filePath(QStringLiteral("lag.csv"));
-        const Run r = runAubs({QStringLiteral("lag"), QStringLiteral("--openface-dir"), m_openface, QStringLiteral("--arkit-dir"),
-                               m_arkit, QStringLiteral("--out"), table, QStringLiteral("--jobs"), QStringLiteral("2")});
-        QCOMPARE(r.code, 2);  // bad input found, the rest measured
+        const test::CliRun r = test::runAubs({QStringLiteral("lag"), QStringLiteral("--openface-dir"), m_openface, QStringLiteral("--arkit-dir"),
+                               m_arkit, QStringLiteral("--out"), table, QStringLiteral("--jobs"), QStringLiteral("2")}, kCliTimeoutMs);
+        QCOMPARE(r.exitCode, 2);  // bad input found, the rest measured
         for (int i = 0; i < 3; ++i)  // the OpenFace and ARKit files that are damaged
             QVERIFY2(r.err.contains(QFile::encodeName(m_corrupt[i].first)), r.err.right(2000).constData());
         QVERIFY2(r.err.contains(QByteArray::number(kRecordings - 3) + " pairs measured"), r.err.right(500).constData());
@@ -190,10 +177,10 @@ private slots:
     void metricsNameTheCorruptFiles()
     {
         const QString pattern = align::paperArkitKeyPattern().pattern();
-        const Run r = runAubs({QStringLiteral("metrics"), QStringLiteral("--gt"), m_arkit, QStringLiteral("--pred"),
+        const test::CliRun r = test::runAubs({QStringLiteral("metrics"), QStringLiteral("--gt"), m_arkit, QStringLiteral("--pred"),
                                QStringLiteral("copy=") + m_pred, QStringLiteral("--gt-pattern"), pattern, QStringLiteral("--json"),
-                               QStringLiteral("--jobs"), QStringLiteral("2")});
-        QVERIFY2(r.code == 0 || r.code == 2, r.err.right(2000).constData());
+                               QStringLiteral("--jobs"), QStringLiteral("2")}, kCliTimeoutMs);
+        QVERIFY2(r.exitCode == 0 || r.exitCode == 2, r.err.right(2000).constData());
         for (int i : {2, 3})  // the damaged ground truth and prediction
             QVERIFY2(r.err.contains(QFile::encodeName(m_corrupt[i].first)), r.err.right(2000).constData());
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();

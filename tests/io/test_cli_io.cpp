@@ -1,31 +1,16 @@
 // `aubs inspect` and `aubs convert` as users run them: exit codes, stderr, JSON keys.
+#include "cli_support.h"
 #include "io_test_support.h"
 #include "test_support.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTest>
 
+using aubs::test::CliRun;
+using aubs::test::runAubs;
 using aubs::test::writeFile;
-
-namespace {
-
-struct Run {
-    int exitCode = -1;
-    QByteArray out, err;
-};
-
-Run runAubs(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(AUBS_CLI), args);
-    p.waitForFinished(120000);
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(), p.readAllStandardError()};
-}
-
-}  // namespace
 
 class TestCliIo : public QObject {
     Q_OBJECT
@@ -35,7 +20,7 @@ private slots:
         const QString real = aubs::test::dataPath(QStringLiteral("real"));
         const QStringList files = {real + QStringLiteral("/livelinkface/alex_rom_3.csv"), real + QStringLiteral("/livelinkface/tc.csv"),
                                    real + QStringLiteral("/openface/OpenFace_Test.csv"), real + QStringLiteral("/video/single_face.mp4")};
-        const Run r = runAubs(QStringList{QStringLiteral("inspect"), QStringLiteral("--json")} + files);
+        const CliRun r = runAubs(QStringList{QStringLiteral("inspect"), QStringLiteral("--json")} + files);
         QCOMPARE(r.exitCode, 0);
         const QJsonArray a = QJsonDocument::fromJson(r.out).array();
         QCOMPARE(a.size(), 4);
@@ -58,13 +43,13 @@ private slots:
     {
         QTemporaryDir dir;
         const QString bad = writeFile(dir, QStringLiteral("bad.csv"), "JawOpen,EyeBlinkLeft\n0.1,0.2\n0.1,zz\n");
-        const Run r = runAubs({QStringLiteral("inspect"), bad});
+        const CliRun r = runAubs({QStringLiteral("inspect"), bad});
         QCOMPARE(r.exitCode, 2);
         QCOMPARE(r.err.count('\n'), 1);
         QVERIFY(r.err.contains(bad.toUtf8() + ":3:2:"));
         QCOMPARE(runAubs({QStringLiteral("inspect")}).exitCode, 2);
         QCOMPARE(runAubs({QStringLiteral("convert"), bad}).exitCode, 2);
-        const Run au = runAubs({QStringLiteral("convert"), aubs::test::dataPath(QStringLiteral("real/openface/OpenFace_Test.csv")),
+        const CliRun au = runAubs({QStringLiteral("convert"), aubs::test::dataPath(QStringLiteral("real/openface/OpenFace_Test.csv")),
                              dir.filePath(QStringLiteral("x.csv"))});
         QCOMPARE(au.exitCode, 2);
         QVERIFY(au.err.contains("not blend shapes"));
@@ -73,7 +58,7 @@ private slots:
     void helpOnEachCommand()
     {
         for (const char *cmd : {"inspect", "convert"}) {
-            const Run r = runAubs({QLatin1String(cmd), QStringLiteral("--help")});
+            const CliRun r = runAubs({QLatin1String(cmd), QStringLiteral("--help")});
             QCOMPARE(r.exitCode, 0);
             QVERIFY(r.out.contains("Usage: aubs " + QByteArray(cmd)));
         }
@@ -87,7 +72,7 @@ private slots:
         QCOMPARE(runAubs({QStringLiteral("convert"), in, paper, QStringLiteral("--format"), QStringLiteral("plain")}).exitCode, 0);
         const QString llf = dir.filePath(QStringLiteral("llf.csv"));
         QCOMPARE(runAubs({QStringLiteral("convert"), paper, llf}).exitCode, 0);
-        const Run r = runAubs({QStringLiteral("inspect"), QStringLiteral("--json"), paper, llf});
+        const CliRun r = runAubs({QStringLiteral("inspect"), QStringLiteral("--json"), paper, llf});
         const QJsonArray a = QJsonDocument::fromJson(r.out).array();
         QCOMPARE(a[0][QLatin1String("format")].toString(), QStringLiteral("plain"));
         QCOMPARE(a[0][QLatin1String("channels")].toInt(), 52);

@@ -2,6 +2,7 @@
 // CSV naming, an EmoTalk-like .npy set (alphabetical names, 30 fps) beside it, JSON and CSV
 // outputs, shards merged back, and a bad file reported by name.
 
+#include "cli_support.h"
 #include "core/model/vocabulary.h"
 #include "npy_fixture.h"
 
@@ -10,10 +11,12 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
+
+using aubs::test::CliRun;
+using aubs::test::runAubs;
 
 namespace {
 
@@ -57,19 +60,6 @@ void writeNpy(const QString &path, int frames60)
     f.write(aubs::test::npyBytes("<f4", false, QStringLiteral("(%1, 52)").arg(n).toLatin1(), data));
 }
 
-struct Run {
-    int code;
-    QByteArray out, err;
-};
-
-Run runAubs(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(AUBS_CLI), args);
-    p.waitForFinished(60000);
-    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
-
 }  // namespace
 
 class TestMetricsCli : public QObject {
@@ -95,8 +85,8 @@ private slots:
 
     void paperModeJson()
     {
-        const Run r = runAubs({"metrics", "--gt", gt(), "--pred", "GRU=" + gru(), "--json", "--jobs", "2"});
-        QCOMPARE(r.code, 0);
+        const CliRun r = runAubs({"metrics", "--gt", gt(), "--pred", "GRU=" + gru(), "--json", "--jobs", "2"});
+        QCOMPARE(r.exitCode, 0);
         QVERIFY(r.err.contains("P9!high!vowel_2"));  // the unpaired prediction is reported
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         const QJsonArray recs = o.value("recordings").toArray();
@@ -118,9 +108,9 @@ private slots:
 
     void emoTalkBesideGruInTimeMode()
     {
-        const Run r = runAubs({"metrics", "--gt", gt(), "--pred", "GRU=" + gru(), "--pred", "EmoTalk=" + emo(),
+        const CliRun r = runAubs({"metrics", "--gt", gt(), "--pred", "GRU=" + gru(), "--pred", "EmoTalk=" + emo(),
                             "--mode", "time", "--json", "--per-shape"});
-        QCOMPARE(r.code, 0);
+        QCOMPARE(r.exitCode, 0);
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(o.value("recordings").toArray().size(), 6);
         const QJsonObject emoMean = o.value("mean").toObject().value("EmoTalk").toObject();
@@ -137,11 +127,11 @@ private slots:
     void shardsMergeToOneRun()
     {
         const QString a = m_dir.filePath("a.json"), b = m_dir.filePath("b.csv");
-        QCOMPARE(runAubs({"metrics", "--gt", gt(), "--pred", "GRU=" + gru(), "--shard", "1/2", "--out", a}).code, 0);
-        QCOMPARE(runAubs({"metrics", "--gt", gt(), "--pred", "GRU=" + gru(), "--shard", "2/2", "--out", b}).code, 0);
-        const Run merged = runAubs({"merge", a, b, "--json"});
-        QCOMPARE(merged.code, 0);
-        const Run whole = runAubs({"metrics", "--gt", gt(), "--pred", "GRU=" + gru(), "--json"});
+        QCOMPARE(runAubs({"metrics", "--gt", gt(), "--pred", "GRU=" + gru(), "--shard", "1/2", "--out", a}).exitCode, 0);
+        QCOMPARE(runAubs({"metrics", "--gt", gt(), "--pred", "GRU=" + gru(), "--shard", "2/2", "--out", b}).exitCode, 0);
+        const CliRun merged = runAubs({"merge", a, b, "--json"});
+        QCOMPARE(merged.exitCode, 0);
+        const CliRun whole = runAubs({"metrics", "--gt", gt(), "--pred", "GRU=" + gru(), "--json"});
         const QJsonObject m = QJsonDocument::fromJson(merged.out).object(), w = QJsonDocument::fromJson(whole.out).object();
         QCOMPARE(m.value("mean"), w.value("mean"));
         QCOMPARE(m.value("summary"), w.value("summary"));
@@ -157,11 +147,11 @@ private slots:
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write("EyeBlinkLeft,JawOpen\n0.1,zero\n");
         f.close();
-        const Run r = runAubs({"metrics", "--gt", bad + "/gt", "--pred", bad + "/_pred_P1!low!vowel_4.csv"});
-        QCOMPARE(r.code, 2);
+        const CliRun r = runAubs({"metrics", "--gt", bad + "/gt", "--pred", bad + "/_pred_P1!low!vowel_4.csv"});
+        QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("_pred_P1!low!vowel_4.csv:2"), r.err.constData());
-        QCOMPARE(runAubs({"metrics", "--gt", gt()}).code, 2);  // no --pred
-        QCOMPARE(runAubs({"metrics", "--gt", gt(), "--pred", gru(), "--mode", "index"}).code, 2);
+        QCOMPARE(runAubs({"metrics", "--gt", gt()}).exitCode, 2);  // no --pred
+        QCOMPARE(runAubs({"metrics", "--gt", gt(), "--pred", gru(), "--mode", "index"}).exitCode, 2);
     }
 };
 

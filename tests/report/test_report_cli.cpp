@@ -1,10 +1,10 @@
 // `aubs report` on the paper's files (skips without ../shared): HTML, PDF and data folder written,
 // headless (the test environment sets QT_QPA_PLATFORM=offscreen; the command would choose it too).
 
+#include "cli_support.h"
 #include "test_support.h"
 
 #include <QFile>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -16,15 +16,13 @@ private slots:
         AUBS_REQUIRE_SHARED(gt, "data/paper/whole_test_dataset");
         AUBS_REQUIRE_SHARED(pred, "data/paper/GRUNetPack_RMSELoss_whole");
         QTemporaryDir dir;
-        QProcess p;
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.remove("QT_QPA_PLATFORM");  // the command must pick the offscreen platform itself
         env.remove("DISPLAY");
-        p.setProcessEnvironment(env);
-        p.start(QStringLiteral(AUBS_CLI), {"report", "--gt", gt, "--pred", "GRUNetPack=" + pred, "--out", dir.filePath("r.html"),
-                                           "--shapes", "jawOpen,mouthFunnel", "--bootstrap", "100"});
-        QVERIFY(p.waitForFinished(120000));
-        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+        const aubs::test::CliRun r = aubs::test::runAubs({"report", "--gt", gt, "--pred", "GRUNetPack=" + pred, "--out", dir.filePath("r.html"),
+                                                          "--shapes", "jawOpen,mouthFunnel", "--bootstrap", "100"},
+                                                         120000, env);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
         QFile html(dir.filePath("r.html")), pdf(dir.filePath("r.pdf"));
         QVERIFY(html.open(QIODevice::ReadOnly));
         const QByteArray h = html.readAll();
