@@ -1,5 +1,7 @@
 #include "generated_files.h"
 
+#include "npy_fixture.h"
+
 #include "core/io/timecode.h"
 #include "core/model/vocabulary.h"
 
@@ -132,19 +134,13 @@ QByteArray mediaPipeCsv(int rows, std::mt19937 &rng)
 
 QByteArray emoTalkNpy(int rows, std::mt19937 &rng)
 {
-    QByteArray dict = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + QByteArray::number(rows) + ", 52), }";
-    while ((10 + dict.size() + 1) % 64 != 0)
-        dict += ' ';
-    dict += '\n';
-    QByteArray out("\x93NUMPY\x01\x00", 8);
-    const quint16 len = qToLittleEndian<quint16>(quint16(dict.size()));
-    out.append(reinterpret_cast<const char *>(&len), 2);
-    out += dict;
+    QByteArray data;
+    data.reserve(qsizetype(rows) * 52 * 4);
     for (int i = 0; i < rows * 52; ++i) {
-        const float v = weight(rng);
-        out.append(reinterpret_cast<const char *>(&v), 4);
+        const float v = qToLittleEndian(weight(rng));
+        data.append(reinterpret_cast<const char *>(&v), 4);
     }
-    return out;
+    return test::npyBytes("<f4", false, "(" + QByteArray::number(rows) + ", 52)", data);
 }
 
 QByteArray mediaPipeJson(int rows, std::mt19937 &rng)
