@@ -24,11 +24,13 @@
 
 namespace aubs::studio {
 
-ExportReportDialog::ExportReportDialog(const Session &session, std::optional<metrics::MetricsRequest> dataset, QWidget *parent)
-    : QDialog(parent), m_session(session), m_datasetRequest(std::move(dataset)), m_output(new QLineEdit),
+ExportReportDialog::ExportReportDialog(const Session &session, std::optional<metrics::MetricsRequest> dataset,
+                                       AnnotationRestriction restriction, QWidget *parent)
+    : QDialog(parent), m_session(session), m_datasetRequest(std::move(dataset)), m_restriction(std::move(restriction)),
+      m_output(new QLineEdit),
       m_title(new QLineEdit), m_recording(new QRadioButton(tr("The current recording"))),
       m_dataset(new QRadioButton(tr("The data set of the dataset panel"))), m_mode(new QComboBox), m_shapes(new QListWidget),
-      m_pdf(new QCheckBox(tr("Also write the PDF"))), m_progress(new QProgressBar), m_message(new QLabel),
+      m_pdf(new QCheckBox(tr("Also write the PDF"))), m_restrict(new QCheckBox), m_progress(new QProgressBar), m_message(new QLabel),
       m_exportButton(new QPushButton(tr("Export"))), m_cancelButton(new QPushButton(tr("Cancel"))),
       m_openButton(new QPushButton(tr("Open report")))
 {
@@ -45,8 +47,16 @@ ExportReportDialog::ExportReportDialog(const Session &session, std::optional<met
     m_dataset->setEnabled(m_datasetRequest.has_value());
     if (!m_datasetRequest)
         m_dataset->setToolTip(tr("Open a data set in the dataset panel first."));
+    // The metrics panel's annotations belong to the current recording: offered for it alone.
+    m_restrict->setText(m_restriction.exclude
+                            ? tr("Only outside the annotations the metrics panel leaves out (%1)").arg(selectionName(m_restriction))
+                            : tr("Only inside the annotations the metrics panel scores (%1)").arg(selectionName(m_restriction)));
+    m_restrict->setChecked(true);
+    m_restrict->setVisible(!m_restriction.tier.isEmpty());
+    connect(m_recording, &QRadioButton::toggled, m_restrict, &QCheckBox::setEnabled);
     auto *scope = new QVBoxLayout;
     scope->addWidget(m_recording);
+    scope->addWidget(m_restrict);
     scope->addWidget(m_dataset);
 
     m_mode->addItem(tr("Paper: frames by index"), QStringLiteral("paper"));
@@ -127,7 +137,7 @@ bool ExportReportDialog::start()
     if (m_dataset->isChecked() && m_datasetRequest) {
         what.request = *m_datasetRequest;
         what.request.options.align.mode = mode;
-    } else if (auto r = recordingRequest(m_session, mode, &why)) {
+    } else if (auto r = recordingRequest(m_session, mode, m_restrict->isChecked() ? m_restriction : AnnotationRestriction{}, &why)) {
         what.request = *r;
     } else {
         m_message->setText(why);
@@ -140,7 +150,13 @@ bool ExportReportDialog::start()
     }
     what.options.title = m_title->text().trimmed().isEmpty() ? what.options.title : m_title->text().trimmed();
     what.options.shapes = chosenShapes();
-    what.options.commandLine = {QApplication::applicationFilePath(), tr("(File > Export report)")};
+    // The provenance says where the report came from and, when restricted, to which annotations
+    // (their windows are in its settings).
+    QString origin = tr("(File > Export report)");
+    if (m_recording->isChecked() && m_restrict->isChecked() && !m_restriction.tier.isEmpty())
+        origin = (m_restriction.exclude ? tr("(File > Export report, scored outside %1)") : tr("(File > Export report, scored inside %1)"))
+                     .arg(selectionName(m_restriction));
+    what.options.commandLine = {QApplication::applicationFilePath(), origin};
     what.options.jobs = QThread::idealThreadCount();
     what.pdf = m_pdf->isChecked();
     m_outcome = {};

@@ -2,6 +2,7 @@
 
 #include "widgets/annotation/annotation_panel.h"
 #include "widgets/dataset/dataset_panel.h"
+#include "widgets/metrics/metrics_panel.h"
 
 #include "autosave.h"
 #include "demo.h"
@@ -137,7 +138,9 @@ void MainWindow::createActions()
     file->addSeparator();
     file->addAction(tr("&Export report…"), this, [this] {
         auto *dataset = findChild<DatasetPanel *>();
-        ExportReportDialog dialog(m_session, dataset ? dataset->metricsRequest() : std::nullopt, this);
+        auto *metrics = findChild<MetricsPanel *>();
+        ExportReportDialog dialog(m_session, dataset ? dataset->metricsRequest() : std::nullopt,
+                                  metrics ? metrics->restriction() : AnnotationRestriction{}, this);
         dialog.exec();
     });
     file->addSeparator();

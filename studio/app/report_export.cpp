@@ -74,7 +74,8 @@ void run(QPromise<ReportExportOutcome> &promise, const ReportExport &what, int j
 
 }  // namespace
 
-std::optional<metrics::MetricsRequest> recordingRequest(const Session &session, metrics::CompareMode mode, QString *why)
+std::optional<metrics::MetricsRequest> recordingRequest(const Session &session, metrics::CompareMode mode,
+                                                        const AnnotationRestriction &restriction, QString *why)
 {
     const Recording &rec = session.recording();
     const RecordingTrack *gt = rec.firstOfRole(TrackRole::GroundTruth);
@@ -110,6 +111,17 @@ std::optional<metrics::MetricsRequest> recordingRequest(const Session &session, 
     });
     if (mode == metrics::CompareMode::Time && shared)
         r.options.align.predictionOffset = offset;
+    if (!restriction.tier.isEmpty()) {
+        // The same windows as the metrics panel scores inside.
+        const std::optional<RecordingEvaluationInput> in = evaluationInput(session, r.options, restriction, why);
+        if (!in)
+            return std::nullopt;
+        r.options.align.intervals = groundTruthIntervals(*in);
+        if (r.options.align.intervals.empty()) {
+            *why = Text::tr("The annotation selection (%1) leaves no time to score.").arg(selectionName(restriction));
+            return std::nullopt;
+        }
+    }
     return r;
 }
 

@@ -7,7 +7,7 @@
 #include "core/metrics/metrics_run.h"
 #include "core/report/metrics_report.h"
 #include "widgets/metrics/background_job.h"
-
+#include "widgets/metrics/recording_evaluation.h"
 
 namespace aubs {
 class Session;
@@ -31,9 +31,11 @@ struct ReportExportOutcome {
 
 // The current recording as a report request: its ground-truth file against each prediction
 // track's file, as saved on disk. In time mode the predictions' offset relative to the ground
-// truth is applied when they all share it. Returns nullopt with *why when there is nothing to
-// compare or a track has no file.
-std::optional<metrics::MetricsRequest> recordingRequest(const Session &session, metrics::CompareMode mode, QString *why);
+// truth is applied when they all share it. A restriction (the metrics panel's) keeps only the
+// frames inside, or outside, those annotations of the session. Returns nullopt with *why when
+// there is nothing to compare, a track has no file, or the restriction leaves no time.
+std::optional<metrics::MetricsRequest> recordingRequest(const Session &session, metrics::CompareMode mode,
+                                                        const AnnotationRestriction &restriction, QString *why);
 
 // Progress 0-100 and the outcome as the future's one result.
 using ReportExportJob = BackgroundJob<ReportExportOutcome>;

@@ -4,6 +4,7 @@
 #include "../widgets/dataset_fixtures.h"
 #include "test_support.h"
 
+#include "core/annotation/annotation_json.h"
 #include "core/project/project.h"
 #include "export_report_dialog.h"
 #include "widgets/dataset/dataset_panel.h"
@@ -100,6 +101,53 @@ private slots:
         QCOMPARE(metrics.value(QStringLiteral("recordings")).toArray().size(), 1);
         QCOMPARE(metrics.value(QStringLiteral("recordings")).toArray().at(0).toObject().value(QStringLiteral("prediction")).toString(),
                  QStringLiteral("GRU"));
+    }
+
+    // The metrics panel's annotation restriction is offered for the current recording and, kept
+    // checked, scores the report only inside (or outside) those annotations.
+    void currentRecordingInsideAnnotations()
+    {
+        Session session;
+        openRecording(session, 5);
+        annotation::AnnotationSet set;
+        annotation::Tier tier(QStringLiteral("speech"));
+        tier.assign({{0, 0.5, 1.0, QStringLiteral("talk"), {}, {}, {}, {}}});
+        set.addTier(tier);
+        session.setAnnotations(annotation::toJson(set), QStringLiteral("annotate"));
+
+        const auto reportFrames = [&](const AnnotationRestriction &restriction, bool keep, const QString &name) -> int {
+            studio::ExportReportDialog dialog(session, std::nullopt, restriction);
+            if (!dialog.restrictionBox()->isVisibleTo(&dialog))
+                return -1;
+            dialog.restrictionBox()->setChecked(keep);
+            dialog.pdfBox()->setChecked(false);
+            const QString out = m_dir.filePath(name + QStringLiteral("/report.html"));
+            QDir().mkpath(QFileInfo(out).path());
+            dialog.outputEdit()->setText(out);
+            QSignalSpy done(&dialog, &studio::ExportReportDialog::exported);
+            if (!dialog.start() || !done.wait(60000) || !dialog.outcome().error.isEmpty())
+                return -2;
+            const QJsonObject metrics =
+                QJsonDocument::fromJson(readAll(m_dir.filePath(name + QStringLiteral("/report-data/metrics.json"))).toUtf8()).object();
+            return metrics.value(QStringLiteral("recordings")).toArray().at(0).toObject().value(QStringLiteral("frames")).toInt();
+        };
+        // 90 frames at 60 Hz; "talk" holds [0.5, 1.0) s: frames 30..59.
+        QCOMPARE(reportFrames({}, true, QStringLiteral("none")), -1);  // nothing to offer
+        QCOMPARE(reportFrames({QStringLiteral("speech"), QStringLiteral("talk"), false}, false, QStringLiteral("unchecked")), 90);
+        QCOMPARE(reportFrames({QStringLiteral("speech"), QStringLiteral("talk"), false}, true, QStringLiteral("inside")), 30);
+        QCOMPARE(reportFrames({QStringLiteral("speech"), QString(), true}, true, QStringLiteral("outside")), 60);
+        QVERIFY(readAll(m_dir.filePath(QStringLiteral("inside/report.html"))).contains(QStringLiteral("scored inside speech: talk")));
+
+        // A selection that leaves nothing is refused with the reason, before anything is written.
+        annotation::Tier all(QStringLiteral("everything"));
+        all.assign({{0, 0.0, 2.0, QStringLiteral("x"), {}, {}, {}, {}}});
+        set.addTier(all);
+        session.setAnnotations(annotation::toJson(set), QStringLiteral("annotate"));
+        studio::ExportReportDialog dialog(session, std::nullopt, {QStringLiteral("everything"), QString(), true});
+        dialog.outputEdit()->setText(m_dir.filePath(QStringLiteral("nothing.html")));
+        QVERIFY(!dialog.start());
+        QVERIFY2(dialog.message().contains(QStringLiteral("leaves no time")), qPrintable(dialog.message()));
+        QVERIFY(!QFileInfo::exists(m_dir.filePath(QStringLiteral("nothing.html"))));
     }
 
     void datasetReportListsFailures()

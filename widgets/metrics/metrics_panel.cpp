@@ -209,7 +209,7 @@ void MetricsPanel::showEvaluation(const RecordingEvaluation &evaluation)
     const AnnotationRestriction rs = restriction();
     if (!rs.tier.isEmpty() && !evaluation.results.empty())
         lines.prepend((rs.exclude ? tr("Scored outside %1.") : tr("Scored inside %1."))
-                          .arg(rs.label.isEmpty() ? rs.tier : rs.tier + QStringLiteral(": ") + rs.label));
+                          .arg(selectionName(rs)));
     m_message->setText(lines.join(QLatin1Char('\n')));
     emit updated();
 }

@@ -65,16 +65,27 @@ std::optional<RecordingEvaluationInput> evaluationInput(const Session &session, 
     return in;
 }
 
+QString selectionName(const AnnotationRestriction &r)
+{
+    return r.label.isEmpty() ? r.tier : r.tier + QStringLiteral(": ") + r.label;
+}
+
+std::vector<metrics::Interval> groundTruthIntervals(const RecordingEvaluationInput &in)
+{
+    if (!in.windows)
+        return {};
+    annotation::IntervalList shifted;
+    for (const auto &[start, end] : *in.windows)
+        shifted.emplace_back(start - in.groundTruth.offsetSeconds, end - in.groundTruth.offsetSeconds);
+    return annotation::toMetricsIntervals(shifted);
+}
+
 RecordingEvaluation evaluateRecording(const RecordingEvaluationInput &in)
 {
     RecordingEvaluation out;
     metrics::MetricOptions options = in.options;
     if (in.windows) {
-        // Windows are clock time; core/metrics takes ground-truth time (clock minus its offset).
-        annotation::IntervalList shifted;
-        for (const auto &[start, end] : *in.windows)
-            shifted.emplace_back(start - in.groundTruth.offsetSeconds, end - in.groundTruth.offsetSeconds);
-        options.align.intervals = annotation::toMetricsIntervals(shifted);
+        options.align.intervals = groundTruthIntervals(in);
         // To core/metrics no interval means "everything": say that nothing is left instead.
         if (options.align.intervals.empty()) {
             out.problems << Text::tr("The annotation selection leaves no time to score.");

@@ -39,11 +39,18 @@ struct AnnotationRestriction {
     bool exclude = false;
 };
 
+// The chosen annotations as the metrics panel lists them: "TIER" or "TIER: LABEL".
+QString selectionName(const AnnotationRestriction &restriction);
+
 // The session's ground truth (the first track of that role) and its prediction tracks. Returns
 // nullopt with *why when there is nothing to compare. The windows come from the session's
 // annotations; an unknown tier gives *why too.
 std::optional<RecordingEvaluationInput> evaluationInput(const Session &session, const metrics::MetricOptions &options,
                                                         const AnnotationRestriction &restriction, QString *why);
+
+// The input's windows on the ground truth's own clock (clock time minus its offset), as
+// core/metrics takes them. Empty when the windows leave no time to score.
+std::vector<metrics::Interval> groundTruthIntervals(const RecordingEvaluationInput &input);
 
 // Never throws: a prediction that shares no channel with the ground truth becomes a problem line.
 RecordingEvaluation evaluateRecording(const RecordingEvaluationInput &input);
