@@ -14,6 +14,7 @@
 #include "widgets/annotation/annotation_panel.h"
 #include "widgets/annotation/annotation_tracks_view.h"
 #include "widgets/annotation/session_annotations.h"
+#include "widgets/annotation/vocabulary_editor.h"
 #include "widgets/session/session.h"
 #include "widgets/widget_fixtures.h"
 
@@ -33,6 +34,19 @@ const Tier &tierNamed(AnnotationPanel &panel, const QString &name)
 {
     return *panel.annotations().set().tier(name);
 }
+
+// A session with 10 s of 60 Hz ground truth (the frames edits snap to) and its panel, shown.
+struct ShownPanel {
+    Session session;
+    std::unique_ptr<AnnotationPanel> panel;
+    ShownPanel()
+    {
+        session.addTrack(test::syntheticBlendShapes("truth", TrackRole::GroundTruth, 600, 60.0));
+        panel = std::make_unique<AnnotationPanel>(session);
+        panel->resize(1200, 500);
+        panel->show();
+    }
+};
 
 }  // namespace
 
@@ -91,12 +105,10 @@ private slots:
 
     void dragCreatesAndEdgeDragSnapsToFrames()
     {
-        Session session;
-        session.addTrack(test::syntheticBlendShapes("truth", TrackRole::GroundTruth, 600, 60.0));  // 10 s
-        AnnotationPanel panel(session);
-        panel.resize(1200, 500);
-        panel.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        ShownPanel shown;
+        QVERIFY(QTest::qWaitForWindowExposed(shown.panel.get()));
+        Session &session = shown.session;
+        AnnotationPanel &panel = *shown.panel;
         QVERIFY(panel.addTier(QStringLiteral("speech"), false));
         AnnotationTracksView *view = panel.tracks();
         const int y = view->rowRect(0).center().y();
@@ -139,12 +151,10 @@ private slots:
 
     void codesByKeyboardWhileTheClockRuns()
     {
-        Session session;
-        session.addTrack(test::syntheticBlendShapes("truth", TrackRole::GroundTruth, 600, 60.0));
-        AnnotationPanel panel(session);
-        panel.resize(1200, 500);
-        panel.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        ShownPanel shown;
+        QVERIFY(QTest::qWaitForWindowExposed(shown.panel.get()));
+        Session &session = shown.session;
+        AnnotationPanel &panel = *shown.panel;
         QVERIFY(panel.addFacsTier(QStringLiteral("coder 1")));
         // Give AU12 the key 'k' and AU6 the key 'c' in the FACS vocabulary.
         ControlledVocabulary cv = *panel.annotations().set().vocabulary(QStringLiteral("FACS"));
@@ -179,6 +189,81 @@ private slots:
         QTest::keyClick(view, Qt::Key_Delete);
         QCOMPARE(tierNamed(panel, QStringLiteral("coder 1")).size(), 1);
         QCOMPARE(panel.list()->visibleRows(), 0);
+    }
+
+    // "Vocabulary…" on a free tier: it starts from the labels the tier uses, refuses a table that
+    // is not a vocabulary, binds the tier in one undo step, its keys code, and a label in use
+    // cannot be dropped.
+    void vocabularyEditorBindsTheTier()
+    {
+        ShownPanel shown;
+        QVERIFY(QTest::qWaitForWindowExposed(shown.panel.get()));
+        Session &session = shown.session;
+        AnnotationPanel &panel = *shown.panel;
+        const QString speech = QStringLiteral("speech");
+        QVERIFY(panel.addTier(speech, false));
+        QVERIFY(panel.annotations().apply(
+            panel.annotations().document().addAnnotation(speech, {0, 1.0, 2.0, QStringLiteral("talk"), {}, {}, {}, {}})));
+        const int before = session.undoStack()->index();
+
+        VocabularyEditor *editor = panel.openVocabularyEditor();
+        QVERIFY(editor);
+        QTableWidget *table = editor->table();
+        QCOMPARE(table->rowCount(), 1);
+        QCOMPARE(table->item(0, VocabularyEditor::LabelColumn)->text(), QStringLiteral("talk"));
+        editor->addEntry();
+        const auto set = [table](int column, const char *text) { table->item(1, column)->setText(QLatin1String(text)); };
+        QVERIFY(editor->problem().contains(QStringLiteral("no label")));
+        set(VocabularyEditor::LabelColumn, "talk");
+        QVERIFY(editor->problem().contains(QStringLiteral("twice")));
+        set(VocabularyEditor::LabelColumn, "laugh");
+        set(VocabularyEditor::KeyColumn, "-");
+        QVERIFY(editor->problem().contains(QStringLiteral("letter or digit")));
+        set(VocabularyEditor::KeyColumn, "l");
+        set(VocabularyEditor::ColourColumn, "orange");
+        QVERIFY(editor->problem().contains(QStringLiteral("#rrggbb")));
+        set(VocabularyEditor::ColourColumn, "#FF8800");
+        QVERIFY2(editor->problem().isEmpty(), qPrintable(editor->problem()));
+        editor->accept();
+
+        const auto vocabulary = [&]() { return panel.annotations().set().vocabularyOf(tierNamed(panel, speech)); };
+        QVERIFY(vocabulary());
+        QCOMPARE(vocabulary()->id, speech);
+        QCOMPARE(vocabulary()->entries.size(), qsizetype(2));
+        const VocabularyEntry laugh = vocabulary()->entries[1];
+        QCOMPARE(laugh.label, QStringLiteral("laugh"));
+        QCOMPARE(laugh.shortcut, QChar('l'));
+        QCOMPARE(laugh.colour, QStringLiteral("#ff8800"));
+        QVERIFY(!laugh.id.isEmpty() && laugh.id != vocabulary()->entries[0].id);
+        QCOMPARE(session.undoStack()->index(), before + 1);  // vocabulary and binding: one step
+        session.undoStack()->undo();
+        QTest::qWait(1);
+        QVERIFY(!vocabulary());
+        QVERIFY(panel.annotations().set().vocabularies.isEmpty());
+        session.undoStack()->redo();
+        QTest::qWait(1);
+        QVERIFY(vocabulary());
+
+        // Its key codes with its label.
+        AnnotationTracksView *view = panel.tracks();
+        view->setFocus();
+        session.clock()->setTime(3.0);
+        QTest::keyClick(view, Qt::Key_L);
+        session.clock()->setTime(3.5);
+        QTest::keyClick(view, Qt::Key_L);
+        QCOMPARE(tierNamed(panel, speech).size(), 2);
+        QCOMPARE(tierNamed(panel, speech).annotations()[1].label, QStringLiteral("laugh"));
+
+        // "talk" is in use: dropping it is refused and nothing changes.
+        editor = panel.openVocabularyEditor();
+        QVERIFY(editor);
+        editor->table()->selectRow(0);
+        editor->removeSelectedEntries();
+        QCOMPARE(editor->table()->rowCount(), 1);
+        const int steps = session.undoStack()->index();
+        editor->accept();
+        QCOMPARE(session.undoStack()->index(), steps);
+        QCOMPARE(vocabulary()->entries.size(), qsizetype(2));
     }
 
     void importsAndExportsElan()

@@ -3,4 +3,5 @@ target_sources(aubs_widgets PRIVATE
   annotation_tracks_view.cpp
   annotation_list.cpp
   agreement_view.cpp
-  annotation_panel.cpp)
+  annotation_panel.cpp
+  vocabulary_editor.cpp)

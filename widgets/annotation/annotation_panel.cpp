@@ -8,6 +8,7 @@
 #include "widgets/annotation/annotation_list.h"
 #include "widgets/annotation/annotation_tracks_view.h"
 #include "widgets/annotation/session_annotations.h"
+#include "widgets/annotation/vocabulary_editor.h"
 #include "widgets/session/session.h"
 
 #include <QComboBox>
@@ -62,6 +63,8 @@ AnnotationPanel::AnnotationPanel(Session &session, QWidget *parent)
     m_label->setToolTip(tr("The label new annotations get (drag in a row, or Enter to start and end "
                            "one while playing). A vocabulary entry's key does the same with its label."));
     bar->addWidget(m_label);
+    bar->addAction(tr("Vocabulary…"), this, &AnnotationPanel::openVocabularyEditor)
+        ->setToolTip(tr("The current tier's labels, their keys and colours"));
     bar->addSeparator();
     bar->addAction(tr("Import ELAN…"), this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Import ELAN file"), {}, tr("ELAN files (*.eaf)"));
@@ -106,6 +109,7 @@ AnnotationPanel::AnnotationPanel(Session &session, QWidget *parent)
     connect(m_label, &QComboBox::currentTextChanged, this, [this] { m_tracks->setCurrentLabel(currentLabel()); });
     connect(m_tracks, &AnnotationTracksView::currentTierChanged, this, &AnnotationPanel::updateLabels);
     connect(&m_annotations->document(), &AnnotationDocument::vocabulariesChanged, this, &AnnotationPanel::updateLabels);
+    connect(&m_annotations->document(), &AnnotationDocument::tierChanged, this, &AnnotationPanel::updateLabels);  // (un)bound
     connect(m_tracks, &AnnotationTracksView::editFailed, this, [this](const QString &why) { showMessage(why, true); });
     connect(m_tracks, &AnnotationTracksView::selectionChanged, m_list, &AnnotationList::showAnnotation);
     connect(m_list, &AnnotationList::activated, m_tracks, &AnnotationTracksView::select);
@@ -179,6 +183,59 @@ bool AnnotationPanel::addFacsTier(const QString &name)
     group.commit();
     m_tracks->setCurrentTier(doc.set().tierIndex(name.trimmed()));
     return true;
+}
+
+bool AnnotationPanel::setTierVocabulary(const QString &tier, const ControlledVocabulary &cv)
+{
+    AnnotationDocument &doc = m_annotations->document();
+    Session::EditGroup group(m_session, tr("Vocabulary of %1").arg(tier));
+    QString why;
+    if (!m_annotations->apply(doc.setVocabulary(cv), &why)) {
+        showMessage(why, true);
+        return false;
+    }
+    const Tier *t = doc.set().tier(tier);
+    if (t && t->vocabulary != cv.id && !m_annotations->apply(doc.setTierVocabulary(tier, cv.id), &why)) {
+        showMessage(why, true);
+        return false;  // the group reverts the vocabulary too
+    }
+    group.commit();
+    showMessage(tr("Vocabulary %1: %n label(s).", "", int(cv.entries.size())).arg(cv.id), false);
+    return true;
+}
+
+VocabularyEditor *AnnotationPanel::openVocabularyEditor()
+{
+    const auto &tiers = m_annotations->set().tiers;
+    const int index = m_tracks->currentTier();
+    if (index < 0 || index >= tiers.size()) {
+        showMessage(tr("Add a tier first: a vocabulary belongs to a tier."), true);
+        return nullptr;
+    }
+    const Tier &t = tiers[index];
+    ControlledVocabulary cv;
+    QStringList sharedWith;
+    if (const ControlledVocabulary *own = m_annotations->set().vocabularyOf(t)) {
+        cv = *own;
+        for (const Tier &other : tiers)
+            if (other.name != t.name && other.vocabulary == cv.id)
+                sharedWith << other.name;
+    } else {
+        // A new vocabulary named after the tier, holding the labels it already uses.
+        cv.id = t.name;
+        for (int n = 2; m_annotations->set().vocabulary(cv.id); ++n)
+            cv.id = QStringLiteral("%1 %2").arg(t.name).arg(n);
+        for (const QString &label : t.labels())
+            if (!label.isEmpty())
+                cv.entries.append({QStringLiteral("cveid_%1").arg(cv.entries.size() + 1), label, {}, {}, {}});
+    }
+    auto *editor = new VocabularyEditor(t.name, cv, sharedWith, this);
+    editor->setAttribute(Qt::WA_DeleteOnClose);
+    editor->setWindowModality(Qt::WindowModal);
+    const QString tierName = t.name;
+    connect(editor, &QDialog::accepted, this, [this, editor, tierName] { setTierVocabulary(tierName, editor->vocabulary()); });
+    editor->open();
+    return editor;
 }
 
 bool AnnotationPanel::importEaf(const QString &path)

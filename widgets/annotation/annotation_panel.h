@@ -1,8 +1,10 @@
 #pragma once
-// The annotation panel: a toolbar (new tier, new FACS tier, the label new annotations get,
-// ELAN import/export, tab-delimited export), the annotation tracks and the list of all
+// The annotation panel: a toolbar (new tier, new FACS tier, the label new annotations get, the
+// current tier's vocabulary, ELAN import/export, tab-delimited export), the annotation tracks and the list of all
 // annotations with search beside the agreement of a coding with OpenFace or a second coder. Everything it changes goes through SessionAnnotations, so it is
 // undoable and saved with the project.
+
+#include "core/annotation/annotation.h"
 
 #include <QWidget>
 
@@ -17,6 +19,7 @@ class AnnotationTracksView;
 class Session;
 class SessionAnnotations;
 class TimelineView;
+class VocabularyEditor;
 
 class AnnotationPanel : public QWidget {
     Q_OBJECT
@@ -37,6 +40,11 @@ public:
     bool importEaf(const QString &path);  // replaces the annotations (one undo step)
     bool exportEaf(const QString &path);
     bool exportDelimited(const QString &path);  // .csv: comma, otherwise tab; frames at the session's rate
+    // Binds the tier to this vocabulary, added or replacing the one with its id: one undo step.
+    bool setTierVocabulary(const QString &tier, const annotation::ControlledVocabulary &cv);
+    // The toolbar's "Vocabulary…": opens the editor (window-modal) on the current tier's
+    // vocabulary, or on a new one holding its labels; OK applies it. nullptr without a tier.
+    VocabularyEditor *openVocabularyEditor();
 
 private:
     void showMessage(const QString &text, bool error);
