@@ -732,6 +732,29 @@
         <source>Agreement</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Vocabulary…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The current tier&apos;s labels, their keys and colours</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vocabulary of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Vocabulary %1: %n label(s).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Add a tier first: a vocabulary belongs to a tier.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>aubs::AnnotationTableModel</name>
@@ -1793,6 +1816,69 @@ Predictions: %2</source>
     </message>
     <message>
         <source>≈ frame %1 / %2 · %3 s, decoding the exact frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::VocabularyEditor</name>
+    <message>
+        <source>Vocabulary of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vocabulary &quot;%1&quot;. Labels still used by annotations must stay.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vocabulary &quot;%1&quot;, shared with %2: they change too. Labels still used by annotations must stay.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Key</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Colour (#rrggbb)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add entry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove selected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A vocabulary needs at least one entry.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Row %1 has no label.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Row %1: the label &quot;%2&quot; is there twice.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Row %1: a key is one letter or digit, not &quot;%2&quot;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Row %1: the key &quot;%2&quot; is already taken.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Row %1: the colour &quot;%2&quot; is not #rrggbb.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3101,6 +3187,22 @@ Predictions: %2</source>
         <source>HTML report (*.html)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Only outside the annotations the metrics panel leaves out (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only inside the annotations the metrics panel scores (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(File &gt; Export report, scored outside %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(File &gt; Export report, scored inside %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>aubs::studio::MainWindow</name>
@@ -3444,6 +3546,10 @@ Predictions: %2</source>
     </message>
     <message>
         <source>The track &quot;%1&quot; has no file on disk (save it first): the report reads the files.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The annotation selection (%1) leaves no time to score.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

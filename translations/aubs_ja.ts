@@ -732,6 +732,28 @@
         <source>Agreement</source>
         <translation>一致度</translation>
     </message>
+    <message>
+        <source>Vocabulary…</source>
+        <translation>語彙…</translation>
+    </message>
+    <message>
+        <source>The current tier&apos;s labels, their keys and colours</source>
+        <translation>現在のティアのラベル、キー、色</translation>
+    </message>
+    <message>
+        <source>Vocabulary of %1</source>
+        <translation>%1 の語彙</translation>
+    </message>
+    <message numerus="yes">
+        <source>Vocabulary %1: %n label(s).</source>
+        <translation>
+            <numerusform>語彙 %1：ラベル %n 個。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Add a tier first: a vocabulary belongs to a tier.</source>
+        <translation>先にティアを追加してください。語彙はティアに属します。</translation>
+    </message>
 </context>
 <context>
     <name>aubs::AnnotationTableModel</name>
@@ -753,7 +775,7 @@
     </message>
     <message>
         <source>Label</source>
-        <translation type="unfinished">ラベル</translation>
+        <translation>ラベル</translation>
     </message>
     <message>
         <source>Text</source>
@@ -1793,6 +1815,69 @@ Predictions: %2</source>
     <message>
         <source>≈ frame %1 / %2 · %3 s, decoding the exact frame</source>
         <translation>≈ フレーム %1 / %2 · %3 秒（正確なフレームをデコード中）</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::VocabularyEditor</name>
+    <message>
+        <source>Vocabulary of %1</source>
+        <translation>%1 の語彙</translation>
+    </message>
+    <message>
+        <source>Vocabulary &quot;%1&quot;. Labels still used by annotations must stay.</source>
+        <translation>語彙「%1」。アノテーションで使われているラベルは削除できません。</translation>
+    </message>
+    <message>
+        <source>Vocabulary &quot;%1&quot;, shared with %2: they change too. Labels still used by annotations must stay.</source>
+        <translation>語彙「%1」は %2 と共有されています（それらも変わります）。アノテーションで使われているラベルは削除できません。</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>ラベル</translation>
+    </message>
+    <message>
+        <source>Key</source>
+        <translation>キー</translation>
+    </message>
+    <message>
+        <source>Colour (#rrggbb)</source>
+        <translation>色（#rrggbb）</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation>説明</translation>
+    </message>
+    <message>
+        <source>Add entry</source>
+        <translation>項目を追加</translation>
+    </message>
+    <message>
+        <source>Remove selected</source>
+        <translation>選択を削除</translation>
+    </message>
+    <message>
+        <source>A vocabulary needs at least one entry.</source>
+        <translation>語彙には少なくとも 1 つの項目が必要です。</translation>
+    </message>
+    <message>
+        <source>Row %1 has no label.</source>
+        <translation>%1 行目にラベルがありません。</translation>
+    </message>
+    <message>
+        <source>Row %1: the label &quot;%2&quot; is there twice.</source>
+        <translation>%1 行目：ラベル「%2」が重複しています。</translation>
+    </message>
+    <message>
+        <source>Row %1: a key is one letter or digit, not &quot;%2&quot;.</source>
+        <translation>%1 行目：キーは 1 文字の英字か数字です（「%2」は不可）。</translation>
+    </message>
+    <message>
+        <source>Row %1: the key &quot;%2&quot; is already taken.</source>
+        <translation>%1 行目：キー「%2」はすでに使われています。</translation>
+    </message>
+    <message>
+        <source>Row %1: the colour &quot;%2&quot; is not #rrggbb.</source>
+        <translation>%1 行目：色「%2」は #rrggbb 形式ではありません。</translation>
     </message>
 </context>
 <context>
@@ -2929,7 +3014,7 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Label</source>
-        <translation type="unfinished">ラベル</translation>
+        <translation>ラベル</translation>
     </message>
     <message>
         <source>Each label&apos;s frames scored on their own (pooled over its intervals within a recording), then averaged over recordings as the paper does.</source>
@@ -3098,6 +3183,22 @@ Predictions: %2</source>
     <message>
         <source>HTML report (*.html)</source>
         <translation>HTML レポート (*.html)</translation>
+    </message>
+    <message>
+        <source>Only outside the annotations the metrics panel leaves out (%1)</source>
+        <translation>指標パネルが除外するアノテーションの外側のみ（%1）</translation>
+    </message>
+    <message>
+        <source>Only inside the annotations the metrics panel scores (%1)</source>
+        <translation>指標パネルが評価するアノテーションの内側のみ（%1）</translation>
+    </message>
+    <message>
+        <source>(File &gt; Export report, scored outside %1)</source>
+        <translation>（ファイル &gt; レポートの書き出し、%1 の外側で評価）</translation>
+    </message>
+    <message>
+        <source>(File &gt; Export report, scored inside %1)</source>
+        <translation>（ファイル &gt; レポートの書き出し、%1 の内側で評価）</translation>
     </message>
 </context>
 <context>
@@ -3439,6 +3540,10 @@ Predictions: %2</source>
     <message>
         <source>The track &quot;%1&quot; has no file on disk (save it first): the report reads the files.</source>
         <translation>トラック「%1」にはディスク上のファイルがありません（先に保存してください）: レポートはファイルを読みます。</translation>
+    </message>
+    <message>
+        <source>The annotation selection (%1) leaves no time to score.</source>
+        <translation>選択したアノテーション（%1）では評価できる時間が残りません。</translation>
     </message>
 </context>
 <context>
