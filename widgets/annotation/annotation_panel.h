@@ -1,8 +1,9 @@
 #pragma once
 // The annotation panel: a toolbar (new tier, new FACS tier, the label new annotations get, the
-// current tier's vocabulary, ELAN import/export, tab-delimited export), the annotation tracks and the list of all
-// annotations with search beside the agreement of a coding with OpenFace or a second coder. Everything it changes goes through SessionAnnotations, so it is
-// undoable and saved with the project.
+// current tier's vocabulary, ELAN import/export, tab-delimited export), the annotation tracks,
+// and the list of all annotations with search beside the agreement of a coding with OpenFace or
+// a second coder. Everything it changes goes through SessionAnnotations, so it is undoable and
+// saved with the project.
 
 #include "core/annotation/annotation.h"
 
