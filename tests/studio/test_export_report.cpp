@@ -148,6 +148,16 @@ private slots:
         QVERIFY(!dialog.start());
         QVERIFY2(dialog.message().contains(QStringLiteral("leaves no time")), qPrintable(dialog.message()));
         QVERIFY(!QFileInfo::exists(m_dir.filePath(QStringLiteral("nothing.html"))));
+
+        // Annotations are on the clock: with both tracks 0.5 s late, [1.25, 2) s of the clock is
+        // the ground truth's [0.75, 1.5) s, frames 45..89 (not 75..89).
+        QVERIFY(session.setTrackOffset(0, 0.5));
+        QVERIFY(session.setTrackOffset(1, 0.5));
+        annotation::Tier late(QStringLiteral("late"));
+        late.assign({{0, 1.25, 2.0, QStringLiteral("x"), {}, {}, {}, {}}});
+        set.addTier(late);
+        session.setAnnotations(annotation::toJson(set), QStringLiteral("annotate"));
+        QCOMPARE(reportFrames({QStringLiteral("late"), QString(), false}, true, QStringLiteral("late")), 45);
     }
 
     void datasetReportListsFailures()
