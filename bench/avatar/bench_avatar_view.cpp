@@ -69,16 +69,19 @@ int main(int argc, char **argv)
     };
     view.setPoses({pose(0)});
     view.repaint();  // shaders and buffers
-    timespec c0{}, c1{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
+    const auto cpuNowMs = [] {
+        timespec t{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+        return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+    };
+    const double cpu0 = cpuNowMs();
     const auto t0 = std::chrono::steady_clock::now();
     for (int f = 1; f <= frames; ++f) {
         view.setPoses({pose(f)});
         view.repaint();
     }
     const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
-    const double cpuMs = (double(c1.tv_sec - c0.tv_sec) * 1e3 + double(c1.tv_nsec - c0.tv_nsec) / 1e6);
+    const double cpuMs = cpuNowMs() - cpu0;
     if (window.isValid())
         std::printf("in a %dx%d window\n", window.width(), window.height());
     std::printf("avatar view %dx%d, one head, 52 weights changing every frame: %.1f ms wall per frame = %.1f fps; "
@@ -97,7 +100,7 @@ int main(int argc, char **argv)
     giveUp.setInterval(1000);
     QObject::connect(&giveUp, &QTimer::timeout, &loop, &QEventLoop::quit);
     int missed = 0;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
+    const double cpu1 = cpuNowMs();
     const auto t1 = std::chrono::steady_clock::now();
     for (int f = frames + 1; f <= 2 * frames; ++f) {
         const int wanted = swapped + 1;
@@ -108,8 +111,7 @@ int main(int argc, char **argv)
         missed += swapped < wanted;
     }
     const double presentedMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
-    const double presentedCpuMs = (double(c1.tv_sec - c0.tv_sec) * 1e3 + double(c1.tv_nsec - c0.tv_nsec) / 1e6);
+    const double presentedCpuMs = cpuNowMs() - cpu1;
     std::printf("presented (update(), event loop, frameSwapped): %.1f ms per frame = %.1f fps, %.1f ms CPU per frame; "
                 "%d of %d pose changes not swapped to the window within 1 s\n",
                 presentedMs / frames, 1000.0 * frames / presentedMs, presentedCpuMs / frames, missed, frames);
@@ -118,14 +120,18 @@ int main(int argc, char **argv)
     const QImage screen =
         view.screen()->grabWindow(shown->winId(), 0, 0, width, height).toImage().convertToFormat(QImage::Format_RGB32);
     const QImage mine = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32).scaled(screen.size());
+    // Two blank images would match too: the share of skin-coloured pixels (red well above blue;
+    // the background's grey gradient has them equal) says the face is in the grab.
     double diff = 0;
+    qint64 face = 0;
     for (int y = 0; y < screen.height(); ++y)
         for (int x = 0; x < screen.width(); ++x) {
             const QRgb a = screen.pixel(x, y), b = mine.pixel(x, y);
             diff += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b));
+            face += qRed(a) > qBlue(a) + 30;
         }
     diff /= 3.0 * screen.width() * screen.height();
-    std::printf("screen grab %dx%d against the widget's framebuffer: mean |difference| %.2f of 255\n", screen.width(),
-                screen.height(), diff);
+    std::printf("screen grab %dx%d against the widget's framebuffer: mean |difference| %.2f of 255; face (skin-coloured) "
+                "on %.1f%% of it\n", screen.width(), screen.height(), diff, 100.0 * double(face) / (screen.width() * screen.height()));
     return missed == 0 ? 0 : 1;
 }
