@@ -227,7 +227,7 @@ VocabularyEditor *AnnotationPanel::openVocabularyEditor()
             cv.id = QStringLiteral("%1 %2").arg(t.name).arg(n);
         for (const QString &label : t.labels())
             if (!label.isEmpty())
-                cv.entries.append({QStringLiteral("cveid_%1").arg(cv.entries.size() + 1), label, {}, {}, {}});
+                cv.entries.append({{}, label, {}, {}, {}});  // the editor gives new entries their ids
     }
     auto *editor = new VocabularyEditor(t.name, cv, sharedWith, this);
     editor->setAttribute(Qt::WA_DeleteOnClose);

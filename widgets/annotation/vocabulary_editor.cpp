@@ -141,15 +141,17 @@ ControlledVocabulary VocabularyEditor::vocabulary() const
     QSet<QString> ids;
     for (int row = 0; row < m_table->rowCount(); ++row)
         ids.insert(m_table->item(row, LabelColumn)->data(kIdRole).toString());
+    int next = 1;  // new entries get the first free ids of ELAN's own pattern
     for (int row = 0; row < m_table->rowCount(); ++row) {
         VocabularyEntry e;
         e.id = m_table->item(row, LabelColumn)->data(kIdRole).toString();
-        // A new entry gets the first free id of ELAN's own pattern.
-        for (int n = int(cv.entries.size()) + 1; e.id.isEmpty(); ++n)
-            if (const QString id = QStringLiteral("cveid_%1").arg(n); !ids.contains(id)) {
+        while (e.id.isEmpty()) {
+            const QString id = QStringLiteral("cveid_%1").arg(next++);
+            if (!ids.contains(id)) {
                 e.id = id;
                 ids.insert(id);
             }
+        }
         e.label = cellText(m_table, row, LabelColumn);
         const QString key = cellText(m_table, row, KeyColumn);
         e.shortcut = key.isEmpty() ? QChar() : key.front();
