@@ -127,6 +127,11 @@ QStringList ExportReportDialog::chosenShapes() const
     return out;
 }
 
+AnnotationRestriction ExportReportDialog::chosenRestriction() const
+{
+    return m_recording->isChecked() && m_restrict->isChecked() ? m_restriction : AnnotationRestriction{};
+}
+
 bool ExportReportDialog::start()
 {
     if (isRunning())
@@ -137,7 +142,7 @@ bool ExportReportDialog::start()
     if (m_dataset->isChecked() && m_datasetRequest) {
         what.request = *m_datasetRequest;
         what.request.options.align.mode = mode;
-    } else if (auto r = recordingRequest(m_session, mode, m_restrict->isChecked() ? m_restriction : AnnotationRestriction{}, &why)) {
+    } else if (auto r = recordingRequest(m_session, mode, chosenRestriction(), &why)) {
         what.request = *r;
     } else {
         m_message->setText(why);
@@ -153,9 +158,9 @@ bool ExportReportDialog::start()
     // The provenance says where the report came from and, when restricted, to which annotations
     // (their windows are in its settings).
     QString origin = tr("(File > Export report)");
-    if (m_recording->isChecked() && m_restrict->isChecked() && !m_restriction.tier.isEmpty())
-        origin = (m_restriction.exclude ? tr("(File > Export report, scored outside %1)") : tr("(File > Export report, scored inside %1)"))
-                     .arg(selectionName(m_restriction));
+    if (const AnnotationRestriction r = chosenRestriction(); !r.tier.isEmpty())
+        origin = (r.exclude ? tr("(File > Export report, scored outside %1)") : tr("(File > Export report, scored inside %1)"))
+                     .arg(selectionName(r));
     what.options.commandLine = {QApplication::applicationFilePath(), origin};
     what.options.jobs = QThread::idealThreadCount();
     what.pdf = m_pdf->isChecked();

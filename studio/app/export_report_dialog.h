@@ -56,6 +56,8 @@ private:
     void browse();
     void finish();
     QStringList chosenShapes() const;
+    // The metrics panel's restriction when the report is on the recording and the box is checked.
+    AnnotationRestriction chosenRestriction() const;
 
     const Session &m_session;
     std::optional<metrics::MetricsRequest> m_datasetRequest;
