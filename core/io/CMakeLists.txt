@@ -1,5 +1,6 @@
 target_sources(aubs_core PRIVATE
   file_error.cpp
+  atomic_write.cpp
   file_bytes.cpp
   csv_reader.cpp
   decimal.cpp

@@ -1,0 +1,172 @@
+#include "core/io/atomic_write.h"
+
+#include "core/io/file_error.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace aubs {
+
+namespace {
+
+QString tr(const char *text) { return QCoreApplication::translate("aubs::AtomicWrite", text); }
+
+QByteArray native(const QString &path) { return QFile::encodeName(path); }
+
+// Writes all of bytes to fd, retrying short writes and EINTR. Returns 0 or the errno.
+int writeAll(int fd, const char *data, qint64 size)
+{
+    while (size > 0) {
+        const ssize_t n = ::write(fd, data, size_t(std::min<qint64>(size, qint64(1) << 30)));
+        if (n < 0) {
+            if (errno == EINTR)
+                continue;
+            return errno;
+        }
+        data += n;
+        size -= n;
+    }
+    return 0;
+}
+
+// A symbolic link is followed, so that the file it names is replaced, not the link.
+QString resolvedTarget(const QString &path)
+{
+    const QFileInfo info(path);
+    if (info.isSymLink()) {
+        const QString target = info.symLinkTarget();
+        if (!target.isEmpty())
+            return target;
+    }
+    return path;
+}
+
+mode_t currentUmask()
+{
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    return mask;
+}
+
+}  // namespace
+
+QString systemErrorText(int e)
+{
+    if (e == 0)
+        return tr("unknown error");
+    return QString::fromLocal8Bit(std::strerror(e));
+}
+
+AtomicOutput::AtomicOutput(QString target, const WriteOptions &options) : m_target(std::move(target))
+{
+    const QString resolved = resolvedTarget(m_target);
+    struct stat st {};
+    if (::stat(native(resolved).constData(), &st) == 0) {
+        if (S_ISDIR(st.st_mode))
+            throw FileError(m_target, tr("is a folder, not a file"));
+        if (!S_ISREG(st.st_mode)) {
+            // A device or FIFO: renaming over it would replace the node, so write through it.
+            m_inPlace = true;
+            m_writePath = resolved;
+            return;
+        }
+        if ((st.st_mode & 0222) == 0 && !options.replaceReadOnly)
+            throw FileError(m_target, tr("is read-only (mode %1): not replaced")
+                                          .arg(QString::number(st.st_mode & 07777, 8).rightJustified(4, QLatin1Char('0'))));
+        m_mode = int(st.st_mode & 07777);
+    }
+    const QFileInfo info(resolved);
+    const QString suffix = info.suffix().isEmpty() ? QString() : QStringLiteral(".") + info.suffix();
+    QByteArray templ = native(info.absolutePath() + QStringLiteral("/.") + info.completeBaseName() +
+                              QStringLiteral(".aubs-XXXXXX") + suffix);
+    const int fd = ::mkstemps(templ.data(), int(native(suffix).size()));
+    if (fd < 0)
+        throw FileError(m_target, tr("cannot write: %1").arg(systemErrorText(errno)));
+    // mkstemps makes the file 0600; a new output gets the permissions any new file would get.
+    const mode_t mode = m_mode >= 0 ? mode_t(m_mode) : (0666 & ~currentUmask());
+    const bool chmodOk = ::fchmod(fd, mode) == 0;
+    const int chmodErr = errno;
+    ::close(fd);
+    m_writePath = QFile::decodeName(templ);
+    if (!chmodOk) {
+        ::unlink(templ.constData());
+        throw FileError(m_target, tr("cannot write: %1").arg(systemErrorText(chmodErr)));
+    }
+    m_target = resolved;
+}
+
+AtomicOutput::~AtomicOutput()
+{
+    if (!m_committed && !m_inPlace && !m_writePath.isEmpty())
+        ::unlink(native(m_writePath).constData());
+}
+
+void AtomicOutput::commit()
+{
+    if (m_committed)
+        return;
+    if (m_inPlace) {
+        m_committed = true;
+        return;
+    }
+    // The writer closed its file; make its bytes durable before they replace the old ones.
+    const int fd = ::open(native(m_writePath).constData(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        throw FileError(m_target, tr("cannot write: %1").arg(systemErrorText(errno)));
+    const bool synced = ::fsync(fd) == 0;
+    const int syncErr = errno;
+    ::close(fd);
+    if (!synced)
+        throw FileError(m_target, tr("cannot write: %1").arg(systemErrorText(syncErr)));
+    if (::rename(native(m_writePath).constData(), native(m_target).constData()) != 0)
+        throw FileError(m_target, tr("cannot write: %1").arg(systemErrorText(errno)));
+    m_committed = true;
+    // The rename itself is durable once the folder is flushed; a failure here loses nothing.
+    const int dir = ::open(native(QFileInfo(m_target).absolutePath()).constData(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir >= 0) {
+        ::fsync(dir);
+        ::close(dir);
+    }
+}
+
+void writeFileAtomically(const QString &path, const QByteArray &bytes, const WriteOptions &options)
+{
+    AtomicOutput out(path, options);
+    const int flags = O_WRONLY | O_CLOEXEC | (out.inPlace() ? O_TRUNC : 0);
+    const int fd = ::open(native(out.writePath()).constData(), flags);
+    if (fd < 0)
+        throw FileError(path, tr("cannot write: %1").arg(systemErrorText(errno)));
+    int err = writeAll(fd, bytes.constData(), bytes.size());
+    if (::close(fd) != 0 && err == 0)
+        err = errno;
+    if (err != 0)
+        throw FileError(path, tr("cannot write: %1").arg(systemErrorText(err)));
+    out.commit();
+}
+
+bool sameFile(const QString &a, const QString &b)
+{
+    struct stat sa {}, sb {};
+    if (::stat(native(a).constData(), &sa) != 0 || ::stat(native(b).constData(), &sb) != 0)
+        return false;
+    return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+void refuseOutputOntoInputs(const QString &output, const QStringList &inputs)
+{
+    const QString outAbs = QFileInfo(output).absoluteFilePath();
+    for (const QString &input : inputs) {
+        if (input.isEmpty())
+            continue;
+        if (sameFile(output, input) || QFileInfo(input).absoluteFilePath() == outAbs)
+            throw FileError(output, tr("is also an input (%1): an output never replaces an input").arg(input));
+    }
+}
+
+}  // namespace aubs
