@@ -23,10 +23,26 @@ inline QString sharedPath(const QString &relative)
     return QFileInfo::exists(p) ? p : QString();
 }
 
+// CI sets CI=true: there every requirement of a test (data, OpenGL, a sound server, Slurm) must
+// be met, so a missing one fails the test instead of skipping it.
+inline bool inCi()
+{
+    return qEnvironmentVariable("CI") == QLatin1String("true");
+}
+
 }  // namespace aubs::test
 
-// Skips the current test when ../shared (or the file inside it) is absent.
+// Skips the current test with a reason on a user's machine; in CI (CI=true) fails it instead.
+#define AUBS_SKIP_UNLESS_CI(reason)                                                         \
+    do {                                                                                    \
+        if (aubs::test::inCi())                                                             \
+            QFAIL(qPrintable(QStringLiteral("required in CI: ") + QString(reason)));               \
+        QSKIP(qPrintable(QString(reason)));                                                 \
+    } while (false)
+
+// Skips the current test when ../shared (or the file inside it) is absent; fails in CI, which
+// always has ../shared beside the clone.
 #define AUBS_REQUIRE_SHARED(var, relative)                                                  \
     const QString var = aubs::test::sharedPath(QStringLiteral(relative));                   \
     if (var.isEmpty())                                                                      \
-        QSKIP("../shared is absent on this machine: " relative " not available")
+        AUBS_SKIP_UNLESS_CI(QStringLiteral("../shared is absent on this machine: " relative " not available"))

@@ -1,6 +1,7 @@
 // Offscreen renders of the bundled head, checked by their pixels. Needs an X display (the suite
 // runs under xvfb-run); without one the tests skip, except the one that checks the refusal.
 
+#include "test_support.h"
 #include "core/avatar/bundled_avatar.h"
 #include "core/avatar/gltf_loader.h"
 #include "core/render/avatar_scene.h"
@@ -67,7 +68,7 @@ private slots:
     void init()
     {
         if (!m_noDisplay.isEmpty() && QByteArray(QTest::currentTestFunction()) != "refusesWithoutDisplay")
-            QSKIP(qPrintable(QStringLiteral("no X display for offscreen rendering: %1").arg(m_noDisplay)));
+            AUBS_SKIP_UNLESS_CI(qPrintable(QStringLiteral("no X display for offscreen rendering: %1").arg(m_noDisplay)));
     }
 
     void jawOpenChangesTheMouthNotTheForehead()

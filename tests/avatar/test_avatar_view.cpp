@@ -2,6 +2,7 @@
 // presets, and where OpenGL is unavailable (QT_QPA_PLATFORM=offscreen without GLX) it shows a
 // message instead of crashing.
 
+#include "test_support.h"
 #include "core/render/offscreen_renderer.h"
 #include "widgets/avatar/avatar_panel.h"
 #include "widgets/avatar/avatar_view.h"
@@ -55,7 +56,7 @@ private slots:
         if (!panel.view()) {
             const QLabel *message = panel.findChild<QLabel *>();
             QVERIFY(message && !message->text().isEmpty());
-            QSKIP(qPrintable(QStringLiteral("no OpenGL here; the panel says: %1").arg(message->text())));
+            AUBS_SKIP_UNLESS_CI(qPrintable(QStringLiteral("no OpenGL here; the panel says: %1").arg(message->text())));
         }
         AvatarView *view = panel.view();
         QVERIFY(view->avatar());
@@ -78,7 +79,7 @@ private slots:
     void viewTakesPosesDirectly()
     {
         if (!VtkGlWidget::openGLAvailable())
-            QSKIP("no OpenGL here");
+            AUBS_SKIP_UNLESS_CI("no OpenGL here");
         AvatarView view;
         avatar::FacePose a, b, c;
         avatar::setChannel(b, QStringLiteral("jawOpen"), 1.f);

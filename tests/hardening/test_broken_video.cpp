@@ -6,6 +6,7 @@
 // decoder's skipping of broken packets (core/video/frame_decoder.cpp), playback of these files
 // stopped at frame 48 (mp4) and 70 (avi) and the video was cut to that length.
 
+#include "test_support.h"
 #include "../video/video_fixture.h"
 #include "core/video/frame_decoder.h"
 
@@ -37,7 +38,7 @@ private slots:
         const QString path = dir.filePath(file);
         const QByteArray cc = fourcc.toLatin1();
         if (!test::writeNumberedVideo(path, cc.constData(), kFrames, 30.0, cv::Size(320, 96)))
-            QSKIP("this machine's FFmpeg cannot write the codec");
+            AUBS_SKIP_UNLESS_CI("this machine's FFmpeg cannot write the codec");
         {
             // 1.5 kB of garbage at 40% and at 60% of the file: the middle of the stream's data.
             QFile f(path);

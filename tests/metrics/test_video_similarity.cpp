@@ -97,7 +97,7 @@ private slots:
         QTemporaryDir dir;
         const QString a = writeVideo(dir.filePath("gt.avi"), 20, 1000), b = writeVideo(dir.filePath("pred.avi"), 24, 10);
         if (a.isEmpty() || b.isEmpty())
-            QSKIP("this OpenCV build cannot write MJPG AVI");
+            AUBS_SKIP_UNLESS_CI("this OpenCV build cannot write MJPG AVI");
         VideoComparisonOptions o;
         o.differenceVideoPath = dir.filePath("diff.mp4");
         int calls = 0;

@@ -53,7 +53,7 @@ private slots:
         constexpr int kFrames = 150;
         constexpr double kFps = 30.0;
         if (!test::writeNumberedVideo(path, fourcc.toLatin1().constData(), kFrames, kFps, {320, 240}))
-            QSKIP(qPrintable("this FFmpeg cannot write " + fourcc));
+            AUBS_SKIP_UNLESS_CI(qPrintable("this FFmpeg cannot write " + fourcc));
         FrameDecoder decoder(path, 4);
         if (keyframes) {
             decoder.setKeyframes(scanKeyframes(path));
@@ -104,7 +104,7 @@ private slots:
         QCOMPARE(scanKeyframes(mjpeg), all);
         const QString h264 = longGopVideo(dir, 300);
         if (h264.isEmpty())
-            QSKIP("this FFmpeg cannot write H.264");
+            AUBS_SKIP_UNLESS_CI("this FFmpeg cannot write H.264");
         const std::vector<int> keys = scanKeyframes(h264);
         QVERIFY2(keys.size() >= 2 && keys.size() < 10, qPrintable(QString::number(keys.size())));
         QCOMPARE(keys.front(), 0);
@@ -127,7 +127,7 @@ private slots:
         QTemporaryDir dir;
         const QString path = longGopVideo(dir, 300);
         if (path.isEmpty())
-            QSKIP("this FFmpeg cannot write H.264");
+            AUBS_SKIP_UNLESS_CI("this FFmpeg cannot write H.264");
         FrameDecoder decoder(path, 2);
         decoder.setKeyframes({0, 250});
         QVERIFY(decoder.leadsTo(100, 100));
@@ -147,7 +147,7 @@ private slots:
         QTemporaryDir dir;
         const QString path = longGopVideo(dir, 200);
         if (path.isEmpty())
-            QSKIP("this FFmpeg cannot write H.264");
+            AUBS_SKIP_UNLESS_CI("this FFmpeg cannot write H.264");
         FrameDecoder decoder(path, 2);
         decoder.setKeyframes(scanKeyframes(path));
         int asked = 0, otherTargets = 0;
@@ -181,7 +181,7 @@ private slots:
         if (!QFileInfo::exists(path))
             path = test::sharedPath("data/real/" + relative);
         if (path.isEmpty())
-            QSKIP("the real videos are neither in tests/data/real nor in ../shared");
+            AUBS_SKIP_UNLESS_CI("the real videos are neither in tests/data/real nor in ../shared");
         FrameDecoder decoder(path, 2);
         QCOMPARE(decoder.info().frameCount, frames);
         QVERIFY(std::abs(decoder.info().fps - fps) < 0.01);
