@@ -93,7 +93,79 @@ inline __attribute__((always_inline)) void stepTile(const PackedRecurrentWeights
             const v8sf n = vtanh(load(in + 2 * P + o) + r * (accN[c] + bn));
             const v8sf h = load(col[c].previous + o);
             store(col[c].next + o, (splat(1.0f) - z) * n + z * h);
+            if (float *g = col[c].gates) {
+                store(g + o, r);
+                store(g + P + o, z);
+                store(g + 2 * P + o, n);
+                store(g + 3 * P + o, accN[c] + bn);
+            }
         }
+    }
+}
+
+// dh = outputGrad + carry through the gate equations of stepTile, then
+// carryOut = z * dh + W_hh^T [da_r, da_z, dhn], two blocks of units per pass for enough
+// independent FMA chains.
+template <int B>
+inline __attribute__((always_inline)) void backwardTile(const PackedTransposedRecurrentWeights &w,
+                                                        const GruBackwardColumn *col)
+{
+    const int P = w.paddedHidden;
+    for (int c = 0; c < B; ++c) {
+        const float *g = col[c].gates;
+        float *d = col[c].gateGrad;
+        for (int o = 0; o < P; o += kGruLanes) {
+            const v8sf r = load(g + o), z = load(g + P + o), n = load(g + 2 * P + o), hn = load(g + 3 * P + o);
+            const v8sf dh = load(col[c].outputGrad + o) + load(col[c].carry + o);
+            const v8sf one = splat(1.0f);
+            const v8sf dan = dh * (one - z) * (one - n * n);
+            const v8sf daz = dh * (load(col[c].previous + o) - n) * z * (one - z);
+            const v8sf dar = dan * hn * r * (one - r);
+            store(d + o, dar);
+            store(d + P + o, daz);
+            store(d + 2 * P + o, dan * r);
+            store(d + 3 * P + o, dan);
+            store(col[c].carryOut + o, dh * z);
+        }
+    }
+    const float *packed = w.weights.data.data();
+    const int rows = 3 * P;
+    const int blocks = P / kGruLanes;
+    int q = 0;
+    for (; q + 1 < blocks; q += 2) {
+        v8sf acc0[B], acc1[B];
+        for (int c = 0; c < B; ++c) {
+            acc0[c] = load(col[c].carryOut + q * kGruLanes);
+            acc1[c] = load(col[c].carryOut + (q + 1) * kGruLanes);
+        }
+        const float *wp0 = packed + size_t(q) * size_t(rows) * kGruLanes;
+        const float *wp1 = wp0 + size_t(rows) * kGruLanes;
+        for (int j = 0; j < rows; ++j) {
+            const v8sf w0 = load(wp0 + size_t(j) * kGruLanes), w1 = load(wp1 + size_t(j) * kGruLanes);
+#pragma GCC unroll 4
+            for (int c = 0; c < B; ++c) {
+                const float dg = col[c].gateGrad[j];
+                acc0[c] += w0 * dg;
+                acc1[c] += w1 * dg;
+            }
+        }
+        for (int c = 0; c < B; ++c) {
+            store(col[c].carryOut + q * kGruLanes, acc0[c]);
+            store(col[c].carryOut + (q + 1) * kGruLanes, acc1[c]);
+        }
+    }
+    for (; q < blocks; ++q) {
+        v8sf acc[B];
+        for (int c = 0; c < B; ++c)
+            acc[c] = load(col[c].carryOut + q * kGruLanes);
+        const float *wp = packed + size_t(q) * size_t(rows) * kGruLanes;
+        for (int j = 0; j < rows; ++j) {
+            const v8sf wv = load(wp + size_t(j) * kGruLanes);
+            for (int c = 0; c < B; ++c)
+                acc[c] += wv * col[c].gateGrad[j];
+        }
+        for (int c = 0; c < B; ++c)
+            store(col[c].carryOut + q * kGruLanes, acc[c]);
     }
 }
 
@@ -119,6 +191,36 @@ PackedRecurrentWeights packRecurrentWeights(const Eigen::MatrixXf &weightHh, con
     for (int j = 0; j < H; ++j)
         w.hiddenBiasN.data[size_t(j)] = biasHh(2 * H + j);
     return w;
+}
+
+PackedTransposedRecurrentWeights packRecurrentWeightsTransposed(const Eigen::MatrixXf &weightHh)
+{
+    const int H = int(weightHh.cols());
+    PackedTransposedRecurrentWeights w;
+    w.hidden = H;
+    w.paddedHidden = (H + kGruLanes - 1) / kGruLanes * kGruLanes;
+    const int P = w.paddedHidden;
+    w.weights.data.assign(size_t(P) * size_t(P) * 3, 0.0f);
+    for (int q = 0; q < P / kGruLanes; ++q)
+        for (int g = 0; g < 3; ++g)
+            for (int j = 0; j < H; ++j)
+                for (int l = 0; l < kGruLanes; ++l) {
+                    const int unit = q * kGruLanes + l;
+                    if (unit < H)
+                        w.weights.data[(size_t(q) * 3 * P + size_t(g * P + j)) * kGruLanes + l] = weightHh(g * H + j, unit);
+                }
+    return w;
+}
+
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+void gruStepBackward(const PackedTransposedRecurrentWeights &w, const GruBackwardColumn *columns, int count)
+{
+    switch (count) {
+    case 1: backwardTile<1>(w, columns); break;
+    case 2: backwardTile<2>(w, columns); break;
+    case 3: backwardTile<3>(w, columns); break;
+    default: backwardTile<4>(w, columns); break;
+    }
 }
 
 __attribute__((target_clones("arch=x86-64-v3", "default")))

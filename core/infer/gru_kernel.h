@@ -36,14 +36,46 @@ PackedRecurrentWeights packRecurrentWeights(const Eigen::MatrixXf &weightHh, con
 
 // One recording's operands for one time step. inputGates holds 3 * paddedHidden floats,
 // gate-major (r block, z block, n block): W_ih x_t + b_ih, plus b_hr and b_hz on the r and z
-// blocks. previous and next hold paddedHidden floats each and must not overlap.
+// blocks. previous and next hold paddedHidden floats each and must not overlap. gates, when
+// set (training), receives 4 * paddedHidden floats: r, z, n and W_hn h + b_hn, what
+// backpropagation needs (core/train).
 struct GruStepColumn {
     const float *inputGates;
     const float *previous;
     float *next;
+    float *gates = nullptr;
 };
 
 // Advances count (1..kGruTile) recordings by one step.
 void gruStep(const PackedRecurrentWeights &w, const GruStepColumn *columns, int count);
+
+// Backpropagation through time (core/train). W_hh^T packed for dh_{t-1} = W_hh^T dgh_t: for
+// block q of kGruLanes hidden units and row j of the 3P rows of W_hh (gate blocks padded to
+// P), the kGruLanes floats W_hh[j][8q..8q+7]; zero for padded rows and units.
+struct PackedTransposedRecurrentWeights {
+    int hidden = 0;
+    int paddedHidden = 0;
+    AlignedFloats weights;
+};
+
+PackedTransposedRecurrentWeights packRecurrentWeightsTransposed(const Eigen::MatrixXf &weightHh);
+
+// One recording's operands for one step back in time, P = paddedHidden floats per block:
+// gates (4P: r, z, n, hn of the forward at t), previous (h_{t-1}), outputGrad (dL/dh_t through
+// the output layer), carry (dL/dh_t through h_{t+1}, zero at the last step). Writes
+// gateGrad (4P: dL/da_r, dL/da_z, dL/dhn, dL/da_n with a the gate pre-activations and hn =
+// W_hn h + b_hn; the first 3P are dL/d(W_hh h + b_hh), rows 0..2P and 3P..4P dL/d(W_ih x + b_ih))
+// and carryOut (dL/dh_{t-1}), which must not overlap carry.
+struct GruBackwardColumn {
+    const float *gates;
+    const float *previous;
+    const float *outputGrad;
+    const float *carry;
+    float *gateGrad;
+    float *carryOut;
+};
+
+// Moves count (1..kGruTile) recordings one step back.
+void gruStepBackward(const PackedTransposedRecurrentWeights &w, const GruBackwardColumn *columns, int count);
 
 }  // namespace aubs::infer

@@ -1,0 +1,4 @@
+target_sources(aubs_core PRIVATE
+  gru_trainer.cpp
+  adam.cpp
+  schedule.cpp)

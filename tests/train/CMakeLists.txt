@@ -1,0 +1,1 @@
+aubs_add_test(test_gru_trainer test_gru_trainer.cpp)
