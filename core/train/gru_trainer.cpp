@@ -1,6 +1,7 @@
 #include "core/train/gru_trainer.h"
 
 #include "core/infer/gru_kernel.h"
+#include "core/train/mix_bits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,14 +24,6 @@ using Index = Eigen::Index;
 std::string shapeText(const Eigen::MatrixXf &m)
 {
     return std::to_string(m.rows()) + " x " + std::to_string(m.cols());
-}
-
-quint64 splitMix(quint64 x)
-{
-    x += 0x9e3779b97f4a7c15ULL;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-    return x ^ (x >> 31);
 }
 
 // A float buffer that only grows: the trainer's workspace stays allocated from batch to batch.
@@ -197,7 +190,7 @@ GruGradients zeroLike(const GruWeights &w)
 FrameMatrix GruTrainer::dropoutMask(DropoutDraw dropout, int index, int outputs, int frames)
 {
     FrameMatrix mask(outputs, frames);
-    std::mt19937_64 rng(splitMix(dropout.seed ^ splitMix(quint64(index))));
+    std::mt19937_64 rng(mixBits(dropout.seed ^ mixBits(quint64(index))));
     const float scale = float(1.0 / (1.0 - dropout.p));
     // Keep when a 53-bit uniform in [0, 1) is below 1 - p: Bernoulli(1 - p).
     const double keep = 1.0 - dropout.p;

@@ -1,1 +1,2 @@
 aubs_add_test(test_gru_trainer test_gru_trainer.cpp)
+aubs_add_test(test_training_run test_training_run.cpp)
