@@ -1,5 +1,6 @@
 #include "core/infer/gru_kernel.h"
 
+#include <algorithm>
 #include <cstring>
 
 // This file is compiled with -ffp-contract=fast (see CMakeLists.txt) so that a * b + c in the
@@ -169,6 +170,50 @@ inline __attribute__((always_inline)) void backwardTile(const PackedTransposedRe
     }
 }
 
+// A (rows x K slab) times B^T (K x Cols) into C, rows = 8 * R, Cols <= 6 broadcast columns.
+template <int R, int Cols>
+inline __attribute__((always_inline)) void outerProductTile(float *c, int ldc, const float *a, int lda, const float *b,
+                                                            int ldb, int k)
+{
+    v8sf acc[R][Cols];
+    for (int r = 0; r < R; ++r)
+        for (int j = 0; j < Cols; ++j)
+            acc[r][j] = v8sf{};
+    for (int t = 0; t < k; ++t) {
+        v8sf av[R];
+        for (int r = 0; r < R; ++r)
+            av[r] = load(a + size_t(t) * size_t(lda) + r * kGruLanes);
+        const float *bt = b + size_t(t) * size_t(ldb);
+        for (int j = 0; j < Cols; ++j) {
+            const v8sf bv = splat(bt[j]);
+            for (int r = 0; r < R; ++r)
+                acc[r][j] += av[r] * bv;
+        }
+    }
+    for (int j = 0; j < Cols; ++j)
+        for (int r = 0; r < R; ++r) {
+            float *cp = c + size_t(j) * size_t(ldc) + r * kGruLanes;
+            store(cp, load(cp) + acc[r][j]);
+        }
+}
+
+template <int R>
+inline __attribute__((always_inline)) void outerProductRows(float *c, int ldc, const float *a, int lda, const float *b,
+                                                            int ldb, int n, int k)
+{
+    int j = 0;
+    for (; j + 6 <= n; j += 6)
+        outerProductTile<R, 6>(c + size_t(j) * size_t(ldc), ldc, a, lda, b + j, ldb, k);
+    switch (n - j) {
+    case 5: outerProductTile<R, 5>(c + size_t(j) * size_t(ldc), ldc, a, lda, b + j, ldb, k); break;
+    case 4: outerProductTile<R, 4>(c + size_t(j) * size_t(ldc), ldc, a, lda, b + j, ldb, k); break;
+    case 3: outerProductTile<R, 3>(c + size_t(j) * size_t(ldc), ldc, a, lda, b + j, ldb, k); break;
+    case 2: outerProductTile<R, 2>(c + size_t(j) * size_t(ldc), ldc, a, lda, b + j, ldb, k); break;
+    case 1: outerProductTile<R, 1>(c + size_t(j) * size_t(ldc), ldc, a, lda, b + j, ldb, k); break;
+    default: break;
+    }
+}
+
 }  // namespace
 
 PackedRecurrentWeights packRecurrentWeights(const Eigen::MatrixXf &weightHh, const Eigen::VectorXf &biasHh)
@@ -220,6 +265,23 @@ void gruStepBackward(const PackedTransposedRecurrentWeights &w, const GruBackwar
     case 2: backwardTile<2>(w, columns); break;
     case 3: backwardTile<3>(w, columns); break;
     default: backwardTile<4>(w, columns); break;
+    }
+}
+
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+void accumulateOuterProducts(float *c, int ldc, const float *a, int lda, const float *b, int ldb, int m, int n, int k)
+{
+    // Frames in chunks so that the A slab of a row block stays in L1 while it meets every column.
+    constexpr int kChunk = 256;
+    for (int t0 = 0; t0 < k; t0 += kChunk) {
+        const int kc = std::min(kChunk, k - t0);
+        const float *at = a + size_t(t0) * size_t(lda);
+        const float *bt = b + size_t(t0) * size_t(ldb);
+        int i = 0;
+        for (; i + 2 * kGruLanes <= m; i += 2 * kGruLanes)
+            outerProductRows<2>(c + i, ldc, at + i, lda, bt, ldb, n, kc);
+        if (i < m)
+            outerProductRows<1>(c + i, ldc, at + i, lda, bt, ldb, n, kc);
     }
 }
 

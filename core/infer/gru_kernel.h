@@ -78,4 +78,10 @@ struct GruBackwardColumn {
 // Moves count (1..kGruTile) recordings one step back.
 void gruStepBackward(const PackedTransposedRecurrentWeights &w, const GruBackwardColumn *columns, int count);
 
+// C += A B^T for column-major float matrices, C m x n (leading dimension ldc), A m x k (lda),
+// B n x k (ldb); m a multiple of kGruLanes. The weight gradients dW = dGates · H^T summed over
+// all frames of a sequence. Here and not Eigen because aubs_core is compiled for baseline x86-64,
+// where Eigen's product has no AVX2 or FMA; this one has an AVX2 clone.
+void accumulateOuterProducts(float *c, int ldc, const float *a, int lda, const float *b, int ldb, int m, int n, int k);
+
 }  // namespace aubs::infer

@@ -73,14 +73,14 @@ struct PaddedWeights {
 
 // Gradients in the padded layout, one set per thread.
 struct PaddedGradients {
-    Eigen::MatrixXf inputWeights, recurrentWeights, outputWeights;  // 3P x I, 3P x P, O x P
+    Eigen::MatrixXf inputWeights, recurrentWeights, outputWeightsT;  // 3P x I, 3P x P, P x O (transposed)
     Eigen::VectorXf inputBias, recurrentBias, outputBias;           // 3P (dgi), 3P (dgh), O
 
     void reset(Index P, Index I, Index O)
     {
         inputWeights.setZero(3 * P, I);
         recurrentWeights.setZero(3 * P, P);
-        outputWeights.setZero(O, P);
+        outputWeightsT.setZero(P, O);
         inputBias.setZero(3 * P);
         recurrentBias.setZero(3 * P);
         outputBias.setZero(O);
@@ -89,7 +89,7 @@ struct PaddedGradients {
     {
         inputWeights += o.inputWeights;
         recurrentWeights += o.recurrentWeights;
-        outputWeights += o.outputWeights;
+        outputWeightsT += o.outputWeightsT;
         inputBias += o.inputBias;
         recurrentBias += o.recurrentBias;
         outputBias += o.outputBias;
@@ -349,7 +349,8 @@ void GruTrainer::Impl::run(Worker &work, Loss loss, DropoutDraw dropout, bool gr
         y.array() *= active.array();
         if (dropout.p > 0)
             y.array() *= mask.array();
-        work.gradients.outputWeights.noalias() += y * h.transpose();
+        infer::accumulateOuterProducts(work.gradients.outputWeightsT.data(), int(P), h.data(), int(P), y.data(), int(O),
+                                       int(P), int(O), int(T));
         work.gradients.outputBias += y.rowwise().sum();
         outputGrad.middleCols(frameStart[s], T).noalias() = w.outputWeights.transpose() * y;
     }
@@ -381,9 +382,13 @@ void GruTrainer::Impl::run(Worker &work, Loss loss, DropoutDraw dropout, bool gr
         const Index T = work.sequences[s]->input.cols();
         const auto dg = gateGrad.middleCols(frameStart[s], T);
         const auto &x = work.sequences[s]->input;
-        work.gradients.inputWeights.topRows(2 * P).noalias() += dg.topRows(2 * P) * x.transpose();
-        work.gradients.inputWeights.bottomRows(P).noalias() += dg.bottomRows(P) * x.transpose();
-        work.gradients.recurrentWeights.noalias() += dg.topRows(3 * P) * hidden.middleCols(hiddenStart[s], T).transpose();
+        const int lda = int(4 * P), p = int(P), t = int(T);
+        PaddedGradients &g = work.gradients;
+        infer::accumulateOuterProducts(g.inputWeights.data(), 3 * p, dg.data(), lda, x.data(), int(I), 2 * p, int(I), t);
+        infer::accumulateOuterProducts(g.inputWeights.data() + 2 * p, 3 * p, dg.data() + 3 * p, lda, x.data(), int(I), p,
+                                       int(I), t);
+        infer::accumulateOuterProducts(g.recurrentWeights.data(), 3 * p, dg.data(), lda,
+                                       hidden.col(hiddenStart[s]).data(), p, 3 * p, p, t);
         work.gradients.inputBias.head(2 * P) += dg.topRows(2 * P).rowwise().sum();
         work.gradients.inputBias.tail(P) += dg.bottomRows(P).rowwise().sum();
         work.gradients.recurrentBias += dg.topRows(3 * P).rowwise().sum();
@@ -431,7 +436,7 @@ double GruTrainer::lossAndGradients(const GruWeights &w, const std::vector<const
         gradients.biasIh.segment(g * H, H) = total.inputBias.segment(g * P, H);
         gradients.biasHh.segment(g * H, H) = total.recurrentBias.segment(g * P, H);
     }
-    gradients.linearWeight = total.outputWeights.leftCols(H);
+    gradients.linearWeight = total.outputWeightsT.topRows(H).transpose();
     gradients.linearBias = total.outputBias;
     return value;
 }
