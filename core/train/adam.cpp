@@ -1,6 +1,7 @@
 #include "core/train/adam.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace aubs::train {
 
@@ -11,6 +12,14 @@ AdamOptimizer::AdamOptimizer(AdamOptions options, const infer::GruWeights &param
 
 void AdamOptimizer::step(infer::GruWeights &parameters, const GruGradients &gradients, double lr)
 {
+    auto same = [](const auto &a, const auto &b, const auto &c) {
+        return a.rows() == b.rows() && a.cols() == b.cols() && a.rows() == c.rows() && a.cols() == c.cols();
+    };
+    if (!same(parameters.weightIh, gradients.weightIh, m_m.weightIh) || !same(parameters.weightHh, gradients.weightHh, m_m.weightHh) ||
+        !same(parameters.biasIh, gradients.biasIh, m_m.biasIh) || !same(parameters.biasHh, gradients.biasHh, m_m.biasHh) ||
+        !same(parameters.linearWeight, gradients.linearWeight, m_m.linearWeight) ||
+        !same(parameters.linearBias, gradients.linearBias, m_m.linearBias))
+        throw std::invalid_argument("Adam: parameters, gradients and moments differ in shape");
     ++m_steps;
     const double t = double(m_steps);
     const double stepSize = lr / (1.0 - std::pow(m_options.beta1, t));

@@ -20,7 +20,8 @@ public:
     // Moments start at zero in the shapes of parameters.
     AdamOptimizer(AdamOptions options, const infer::GruWeights &parameters);
 
-    // One step with learning rate lr (the schedule's rate for the current epoch).
+    // One step with learning rate lr (the schedule's rate for the current epoch). Throws
+    // std::invalid_argument when gradients or the moments have other shapes than parameters.
     void step(infer::GruWeights &parameters, const GruGradients &gradients, double lr);
 
     const AdamOptions &options() const { return m_options; }
