@@ -21,6 +21,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <random>
 
@@ -143,6 +144,7 @@ int main(int argc, char **argv)
     std::atomic_bool stop{false};
     int done = 0;
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     run.runEpoch(&stop, [&](int b, int total, double) {
         done = b;
         if (b % 50 == 0)
@@ -151,25 +153,28 @@ int main(int argc, char **argv)
     });
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double epoch = elapsed * double(batches) / double(done);
+    const double epochCpu = double(std::clock() - c0) / CLOCKS_PER_SEC * double(batches) / double(done);
     const double peak = measurePeakGemmFlops(threads, 3.0);
 
     std::printf("load average after:  %s\n\n", qPrintable(loadAverage()));
-    std::printf("%-52s %12s %12s %10s\n", "one epoch, H = 256, batch 8", "s / epoch", "frames / s", "vs aubs");
-    std::printf("%-52s %12.1f %12.0f %10s\n",
+    std::printf("%-52s %12s %12s %10s %14s %10s\n", "one epoch, H = 256, batch 8", "s / epoch", "frames / s", "vs aubs",
+                "CPU s / epoch", "vs aubs");
+    std::printf("%-52s %12.1f %12.0f %10s %14.1f %10s\n",
                 qPrintable(QStringLiteral("aubs (core/train), %1 threads%2").arg(threads).arg(done < batches ? QStringLiteral(", %1 of %2 batches").arg(done).arg(batches) : QString())),
-                epoch, double(frames) / epoch, "1.0x");
+                epoch, double(frames) / epoch, "1.0x", epochCpu, "1.0x");
     for (const char *form : {"padded", "packed"}) {
         const QJsonObject r = torch.value(QLatin1String(form)).toObject();
         if (r.isEmpty())
             continue;
         const double s = r.value(QLatin1String("epoch_seconds")).toDouble();
-        std::printf("%-52s %12.1f %12.0f %9.1fx\n",
+        const double cpu = r.value(QLatin1String("epoch_cpu_seconds")).toDouble();
+        std::printf("%-52s %12.1f %12.0f %9.1fx %14.1f %9.1fx\n",
                     qPrintable(QStringLiteral("PyTorch %1 %2, %3 of %4 batches, extrapolated")
                                    .arg(QString::fromLatin1(torch.value(QLatin1String("torch")).toString().toLatin1()))
                                    .arg(QLatin1String(form))
                                    .arg(r.value(QLatin1String("batches")).toInt())
                                    .arg(batches)),
-                    s, double(frames) / s, s / epoch);
+                    s, double(frames) / s, s / epoch, cpu, cpu / epochCpu);
     }
     if (!torch.isEmpty())
         std::printf("PyTorch's BLAS: %s\n", qPrintable(torch.value(QLatin1String("blas")).toString()));

@@ -72,13 +72,16 @@ def time_form(loss_fn, xs, ts, hidden, batch, fraction, warm_up):
     if warm_up:
         step(batches[-1])  # not timed
     frames = 0
+    c0 = time.process_time()
     t0 = time.perf_counter()
     for b in batches[:run]:
         step(b)
         frames += sum(len(xs[i]) for i in b)
     elapsed = time.perf_counter() - t0
+    cpu = time.process_time() - c0
     total = sum(len(x) for x in xs)
-    return {"batches": run, "seconds": elapsed, "frames": frames, "epoch_seconds": elapsed * total / frames}
+    return {"batches": run, "seconds": elapsed, "frames": frames, "epoch_seconds": elapsed * total / frames,
+            "epoch_cpu_seconds": cpu * total / frames}
 
 
 def main():
