@@ -2,6 +2,7 @@
 // notebook), cancels all or nothing, and a run saved after any epoch and restored (the process
 // killed in between) ends with the same weights, bit for bit, as one that never stopped.
 
+#include "core/infer/gru_network.h"
 #include "core/train/training_run.h"
 #include "training_fixtures.h"
 
@@ -87,6 +88,15 @@ private slots:
         for (int e = 0; e < 30; ++e) {
             QCOMPARE(h[size_t(e)].epoch, e);
             QCOMPARE(h[size_t(e)].learningRate, o.schedule.rateAt(e, o.adam.learningRate));
+        }
+        // The trained model runs through the existing inference with the trainer's outputs.
+        const infer::GruNetwork net(QStringLiteral("GRUNetPack"), run.resultWeights(), true);
+        GruTrainer trainer;
+        const auto ours = trainer.predict(run.resultWeights(), test::sequencePointers(m_validation), 2);
+        for (size_t i = 0; i < m_validation.size(); ++i) {
+            const infer::FrameMatrix theirs = net.predictOne(m_validation[i].input);
+            QCOMPARE(theirs.cols(), ours[i].cols());
+            QVERIFY2((theirs - ours[i]).cwiseAbs().maxCoeff() <= 1e-6f, qPrintable(QString::number(i)));
         }
     }
 
