@@ -1,9 +1,10 @@
 # Every third-party package the project uses, found once, here. All come from Debian 12
 # (scripts/install-deps.sh installs them).
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Test)
+# LinguistTools (lupdate, lrelease) in every build: the command line is translated too.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Test LinguistTools)
 if(AUBS_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport LinguistTools)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport)
   # Debian's Qt 6 build of QCustomPlot (libqcustomplot-dev).
   find_package(QCustomPlotQt6 REQUIRED)
 endif()
@@ -16,12 +17,15 @@ find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 
 # Debian's VTK config names MPI::MPI_C in the link interface of VTK::mpi: find MPI first.
 # VTK's Qt module is built for Qt 5 and is deliberately not requested (widgets/ has its own adapter).
-find_package(MPI REQUIRED COMPONENTS C)
-find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonTransforms CommonColor
-  FiltersCore FiltersSources
-  RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle
-  IOImage)
+# The headless build (AUBS_BUILD_GUI=OFF, e.g. a cluster node) has no VTK, MPI or X11: no render.
+if(AUBS_BUILD_GUI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonTransforms CommonColor
+    FiltersCore FiltersSources
+    RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle
+    IOImage)
+endif()
 
 # tinygltf (libtinygltf-dev): a shared library, target TinyGLTF::TinyGLTF (include <tiny_gltf.h>
 # without TINYGLTF_IMPLEMENTATION; the library holds it).

@@ -12,6 +12,10 @@ BUILD_PACKAGES=(
   libvtk9-dev libopencv-dev libeigen3-dev libtinygltf-dev nlohmann-json3-dev libminizip-dev zlib1g-dev
   libgl1-mesa-dri
   qt6-qpa-plugins
+  # CJK glyphs for the Japanese interface (without one, every kanji is an empty box).
+  fonts-noto-cjk
+  # Qt's own strings (--help's "Usage:", dialog buttons) in the interface language.
+  qt6-translations-l10n
 )
 # For tests and screenshots in a virtual X display.
 TEST_PACKAGES=(xvfb xauth)

@@ -46,11 +46,7 @@ function(aubs_add_test name)
 endfunction()
 
 # One folder per area, mirroring core/ and widgets/.
-foreach(area model io video align metrics infer avatar render report project annotation widgets studio hardening)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
-    add_subdirectory(${area})
-  endif()
-endforeach()
+aubs_add_areas(model io video align metrics infer avatar report project annotation i18n widgets studio hardening)
 
 get_property(aubs_headless_tests GLOBAL PROPERTY AUBS_HEADLESS_TESTS)
 add_custom_target(headless_tests)

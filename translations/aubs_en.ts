@@ -519,6 +519,22 @@
         <source>only the channels asked for were read: %1 columns skipped</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>no such file or folder (expected an .eaf file or a folder of them)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no tier &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no annotations for recording %1 (expected %1.eaf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1; the file has the tiers: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>aubs::AgreementView</name>
@@ -795,6 +811,29 @@
     </message>
     <message>
         <source>points</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::AtomicWrite</name>
+    <message>
+        <source>unknown error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is a folder, not a file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is read-only (mode %1): not replaced</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is also an input (%1): an output never replaces an input</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1902,33 +1941,6 @@ Predictions: %2</source>
     </message>
 </context>
 <context>
-    <name>aubs::annotation</name>
-    <message>
-        <source>There is no tier named &apos;%1&apos;.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>cannot write: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>no such file or folder (expected an .eaf file or a folder of them)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>no tier &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>no annotations for recording %1 (expected %1.eaf)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1; the file has the tiers: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
     <name>aubs::annotation::AnnotationDocument</name>
     <message>
         <source>Annotation times must be finite numbers.</source>
@@ -2038,9 +2050,13 @@ Predictions: %2</source>
         <source>Replace annotations</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>There is no tier named &apos;%1&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
-    <name>aubs::annotation::EafParser</name>
+    <name>aubs::annotation::Eaf</name>
     <message>
         <source>expected an XML document</source>
         <translation type="unfinished"></translation>
@@ -2141,11 +2157,12 @@ Predictions: %2</source>
         <source>tier id %1 is used twice</source>
         <translation type="unfinished"></translation>
     </message>
-</context>
-<context>
-    <name>aubs::annotation::EafWriter</name>
     <message>
         <source>EAF stores whole milliseconds: finer times were rounded.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tier &apos;%1&apos; is bound to vocabulary &apos;%2&apos;, which the annotations do not hold: written without it</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2153,12 +2170,655 @@ Predictions: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>tier &apos;%1&apos; is bound to vocabulary &apos;%2&apos;, which the annotations do not hold: written without it</source>
+        <source>cannot write: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
-    <name>aubs::infer</name>
+    <name>aubs::cli::Main</name>
+    <message>
+        <source>Usage: aubs &lt;command&gt; [options]
+
+aubs-studio&apos;s command line: inspect, convert, align and measure facial
+action-unit and ARKit blend-shape data.
+
+Commands:
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>
+`aubs &lt;command&gt; --help` describes each command.
+Exit codes: 0 success, 1 internal failure, 2 bad input or usage.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aubs: unknown command &apos;%1&apos; (see aubs --help)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::Support</name>
+    <message>
+        <source>--jobs expects a whole number of at least 1, got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard expects K/N with 1 &lt;= K &lt;= N, got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects a positive number, got &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::agree</name>
+    <message>
+        <source>no tier named &apos;%1&apos; (the file has: %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reference: %1   other: %2   frames: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (%1 skipped: tracking failed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kappa</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>prec</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recall</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>F1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>matched</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|onset| s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|offset| s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ELAN file holding the reference coding.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The reference tier (FACS labels such as AU12, 12 or 12C).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compare with this OpenFace CSV (AUxx_c presence by default).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With --openface: present where AUxx_r &gt;= X instead of AUxx_c.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compare with a second coder&apos;s tier in this ELAN file (default: --eaf).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The second coder&apos;s tier.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames per second: the frame grid for two coders (default 30); with --openface, overrides the CSV&apos;s rate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print a JSON object instead of the table.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Agreement per action unit (or label): frame-wise Cohen&apos;s kappa, precision, recall and F1 with the first tier as reference, and event-level onset/offset errors of events matched by overlap. Either a coding tier against OpenFace (--openface), or two coders&apos; tiers (--tier2, optionally in --eaf2). See docs/annotation.md.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--eaf and --tier are required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>give either --openface or --tier2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--threshold applies to --openface only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--threshold needs a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::annotate</name>
+    <message>
+        <source>--%1 needs a number &gt;= 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>auto needs --out FILE.eaf</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--prediction and --ground-truth go together</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>give --openface, --tracking, or --prediction with --ground-truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OpenFace tracking lost</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tracking lost: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 annotations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>wrote %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>export needs --eaf FILE and --out FILE (.tsv, .txt or .csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>info needs --eaf FILE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>media %1 (%2), offset %3 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tier %1 [%2]%3: %4 annotations, %5 labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, vocabulary %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>auto, export or info</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>auto: the .eaf to write; export: the .tsv/.txt (tab) or .csv to write.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>auto: OpenFace CSV for AU presence events and tracking loss.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>auto: shortest AU event kept, seconds (default 0.1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>auto: any track file whose invalid samples become a tier.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>auto: a predicted blend-shape track ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>... and its ground truth: marks where the error is large.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>auto: per-frame mean absolute error above which to mark (default 0.1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>auto: the video the tiers belong to (written as the media descriptor).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>export, info: the ELAN file to read.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>export: frames per second of the frame columns (default 30).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>export: the tiers to export, comma-separated (default all).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>info: print a JSON object.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Annotation files. &apos;auto&apos; writes automatic tiers (OpenFace AU events, tracking loss, large prediction errors) to an ELAN .eaf for a coder to correct; &apos;export&apos; writes an .eaf&apos;s tiers as ELAN-style tab-delimited text with times in seconds and frames; &apos;info&apos; lists an .eaf&apos;s tiers. See docs/annotation.md.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>give one action: auto, export or info</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown action &apos;%1&apos; (auto, export or info)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::convert</name>
+    <message>
+        <source>Blend-shape track to read (any readable format).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV file to write (replaced atomically).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output layout: livelinkface (Timecode, BlendShapeCount, 61 channels; the default) or plain (the paper&apos;s 52 PascalCase columns, no time).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Read IN as this format instead of detecting it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nominal rate of IN in Hz, for inputs without one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Converts a blend-shape track (Live Link Face, plain CSV, EmoTalk .npy, MediaPipe, Audio2Face)
+to a Live Link Face CSV or to the paper&apos;s 52-column CSV. Channels the input lacks are
+written as 0 and reported on stderr.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected IN and OUT (see --help)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--format is livelinkface or plain, got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown track --input-format &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is a %2 track, not blend shapes: only blend-shape tracks can be converted</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::infer</name>
+    <message>
+        <source>--openface %1 is neither a file nor a folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--out %1: cannot create the folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A .pth checkpoint of the paper&apos;s code, a .aubsmodel manifest, or &apos;baseline&apos; (the built-in FACS-to-ARKit mapping).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An OpenFace CSV, or a folder of them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output CSV for one input; for a folder, the folder receiving _pred_&lt;key&gt;.csv files.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skip the model&apos;s moving average (the paper&apos;s models were trained with it).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>For a .pth: GRUNetPack, GRUNet, GRUNetNeg or FCNet (default: from the file name, then the keys).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicts ARKit blend shapes from OpenFace action units with the paper&apos;s GRU, another network of its code, or the FACS baseline, writing the paper&apos;s 52-column CSVs.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--%1 is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>model: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>warning: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 predictions (%2 frames) by %3; reading %4 s, inference %5 s, writing %6 s; %7 failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::inspect</name>
+    <message>
+        <source>format</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>entries</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 fps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>resolution</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kind</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>channels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 Hz nominal, %2 Hz measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s (%2 to %3 s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>invalid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 samples in %2 spans%3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Track, video or timecode-table files.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print a JSON array, one object per file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Read every file as this format instead of detecting it (%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nominal rate in Hz for files without one (default: the format&apos;s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reports what each file is and holds: detected format, channels, samples, rate (Hz), duration (s),
+invalid samples and their spans (first-last sample index), and what the reader inferred.
+Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be read.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no FILE given (see --help)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown track --format &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::lag</name>
+    <message>
+        <source>--channels expects AU:blendShape pairs separated by commas (e.g. AU26_r:jawOpen,AU45_r:eyeBlinkLeft), got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--channels names no pair</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown --method &apos;%1&apos; (one of: %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--min-overlap is a fraction of the shorter track, at most 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>method      %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>max_lag     %1 samples at %2 Hz%3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (refined %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>delay_s     %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>offset_s    %1  (ARKit track offset on the recording clock)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>max_corr    %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>confidence  peak NCC %1, peak ratio %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>openface    %1 frames, %2 fps  %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>arkit       %1 frames, %2 fps  %3%4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>  (outlier: frame counts differ by more than 60)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--openface-dir and --arkit-dir need --out FILE for the lag table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unpaired OpenFace file (no ARKit file with its key): %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unpaired ARKit file (no OpenFace file with its key): %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>duplicate key, file ignored: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 .csv files match neither key pattern (first: %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no OpenFace/ARKit pair found (shard %1/%2 of %3 pairs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 pairs measured, %2 outliers, %3 failed, %4 unpaired; table: %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OpenFace CSV (the reference track).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ARKit blend-shape file: Live Link Face or plain CSV (the track to shift).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batch: folder of OpenFace CSVs, searched recursively.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batch: folder of ARKit CSVs, searched recursively.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batch: the lag table to write (the paper&apos;s columns plus outlier).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>paper (default), ncc or ncc-time; see docs/align.md.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Channel pairs scored together, AU:blendShape[,...] (default AU26_r:jawOpen).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Search only lags up to this many seconds either way.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shortest overlap a lag may leave, fraction of the shorter track.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ncc-time: the common time base (default: the higher frame rate).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refine the peak to a fraction of a frame (parabola; on in ncc, ncc-time).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Regular expression with named groups participant, volume, script (or key) pairing the files (default: the paper&apos;s naming).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The ARKit side&apos;s pattern when it differs from --key-pattern.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Also write the paper&apos;s corrected pairs (ground_truth/ and au/ CSVs; outliers skipped).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Batch: add offset_s, peak_ncc and peak_ratio columns.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Single pair: print a JSON object.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measures the lag between an OpenFace AU track and an ARKit track by cross-correlation (AU26_r/5 against jawOpen by default), as the paper does (--method paper) or with the better methods beside it. One pair: --openface and --arkit. A data set: --openface-dir, --arkit-dir and --out, pairing files by key.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>give either --openface and --arkit, or --openface-dir, --arkit-dir and --out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--openface and --arkit go together</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--openface-dir and --arkit-dir go together</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::render</name>
+    <message>
+        <source>not built in: this aubs was built without VTK (AUBS_BUILD_GUI=OFF); use a build with the studio to render avatars</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::infer::BatchPrediction</name>
+    <message>
+        <source>lacks some of the model&apos;s inputs (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::infer::Model</name>
     <message>
         <source>the state_dict has no %1 (its keys: %2)</source>
         <translation type="unfinished"></translation>
@@ -2213,6 +2873,10 @@ Predictions: %2</source>
     </message>
     <message>
         <source>map entry %1: the weight of %2 is not a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2) from %3</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2283,6 +2947,9 @@ Predictions: %2</source>
         <source>a manifest of %1 bytes is too large</source>
         <translation type="unfinished"></translation>
     </message>
+</context>
+<context>
+    <name>aubs::infer::Prediction</name>
     <message>
         <source>(AU track)</source>
         <translation type="unfinished"></translation>
@@ -2311,69 +2978,9 @@ Predictions: %2</source>
         <source>%1 frames are fewer than the %2-frame moving average needs (use raw input)</source>
         <translation type="unfinished"></translation>
     </message>
-    <message>
-        <source>%1 holds a %2, not a state_dict (a dict of tensors)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: a state_dict key is a %2, not a string</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: %2 is a %3, not a tensor</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>zip archive without &lt;archive&gt;/data.pkl: not a PyTorch checkpoint</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1 has dtype %2; float32 or float64 expected</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1: storage entry %2 is missing</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1: storage of %2 elements exceeds the 1 GiB limit</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1: storage entry %2 has %3 bytes, the pickle says %4 elements (%5 bytes)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1 has a negative dimension %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1 of shape %2 is too large</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1 of shape %2 has strides %3: only contiguous tensors are read</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1 of shape %2 at offset %3 reaches outside its storage of %4 elements</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 says %2; only little-endian checkpoints are read</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1: storage %2 is described with two different sizes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>lacks some of the model&apos;s inputs (%1)</source>
-        <translation type="unfinished"></translation>
-    </message>
 </context>
 <context>
-    <name>aubs::infer::Machine</name>
+    <name>aubs::infer::StateDictPickle</name>
     <message>
         <source>%1, byte %2: %3</source>
         <translation type="unfinished"></translation>
@@ -2486,11 +3093,63 @@ Predictions: %2</source>
         <source>the pickle has no STOP opcode</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 holds a %2, not a state_dict (a dict of tensors)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a state_dict key is a %2, not a string</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 is a %3, not a tensor</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
-    <name>aubs::infer::ModelInfo</name>
+    <name>aubs::infer::TorchCheckpoint</name>
     <message>
-        <source>%1 (%2) from %3</source>
+        <source>zip archive without &lt;archive&gt;/data.pkl: not a PyTorch checkpoint</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tensor %1 has dtype %2; float32 or float64 expected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tensor %1: storage entry %2 is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tensor %1: storage of %2 elements exceeds the 1 GiB limit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tensor %1: storage entry %2 has %3 bytes, the pickle says %4 elements (%5 bytes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tensor %1 has a negative dimension %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tensor %1 of shape %2 is too large</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tensor %1 of shape %2 has strides %3: only contiguous tensors are read</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tensor %1 of shape %2 at offset %3 reaches outside its storage of %4 elements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 says %2; only little-endian checkpoints are read</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tensor %1: storage %2 is described with two different sizes</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2613,6 +3272,14 @@ Predictions: %2</source>
     </message>
     <message>
         <source>label (recordings)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no such file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot be opened as a video</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3550,17 +4217,6 @@ Predictions: %2</source>
     </message>
     <message>
         <source>The annotation selection (%1) leaves no time to score.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>cv</name>
-    <message>
-        <source>no such file</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>cannot be opened as a video</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

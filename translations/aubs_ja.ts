@@ -5,519 +5,535 @@
     <name>aubs</name>
     <message>
         <source>&apos;%1&apos; (column %2) and &apos;%3&apos; (column %4) are the same blend shape %5</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos;（%2 列目）と &apos;%3&apos;（%4 列目）は同じブレンドシェイプ %5 です</translation>
     </message>
     <message>
         <source>no ARKit blend-shape name among %1 names (first: &apos;%2&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 個の名前に ARKit のブレンドシェイプ名がありません（最初: &apos;%2&apos;）</translation>
     </message>
     <message>
         <source>%1 blend shapes and %2 rotations mapped to canonical names</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 個のブレンドシェイプと %2 個の回転を標準名に対応付けました</translation>
     </message>
     <message>
         <source>unmapped names left out: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>対応のない名前は除外しました: %1</translation>
     </message>
     <message>
         <source>ignored: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>無視: %1</translation>
     </message>
     <message>
         <source>blend shapes absent from the file: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ファイルにないブレンドシェイプ: %1</translation>
     </message>
     <message>
         <source>column &apos;%1&apos; appears twice (columns %2 and %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>列 &apos;%1&apos; が 2 回現れます（%2 列目と %3 列目）</translation>
     </message>
     <message>
         <source>time %1 s is earlier than the previous row&apos;s %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>時刻 %1 秒が前の行の %2 秒より前です</translation>
     </message>
     <message>
         <source>no data rows after the header</source>
-        <translation type="unfinished"></translation>
+        <translation>ヘッダーの後にデータ行がありません</translation>
     </message>
     <message>
         <source>, leading index column skipped</source>
-        <translation type="unfinished"></translation>
+        <translation>、先頭のインデックス列は読み飛ばしました</translation>
     </message>
     <message>
         <source>%1 rows with empty or nan cells marked invalid (NaN)</source>
-        <translation type="unfinished"></translation>
+        <translation>空または nan のセルを含む %1 行を無効（NaN）にしました</translation>
     </message>
     <message>
         <source>timestamps from column &apos;%1&apos;; measured rate %2 Hz</source>
-        <translation type="unfinished"></translation>
+        <translation>時刻は列 &apos;%1&apos; から。実測レート %2 Hz</translation>
     </message>
     <message>
         <source>no time column: %1 Hz given by the caller</source>
-        <translation type="unfinished"></translation>
+        <translation>時刻列なし: 呼び出し側が指定した %1 Hz</translation>
     </message>
     <message>
         <source>no time column: %1 Hz assumed (%2; override with the rate option)</source>
-        <translation type="unfinished"></translation>
+        <translation>時刻列なし: %1 Hz と仮定（%2。レートのオプションで変更できます）</translation>
     </message>
     <message>
         <source>plain blend-shape CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>プレーンなブレンドシェイプ CSV</translation>
     </message>
     <message>
         <source>the paper&apos;s nominal ARKit rate</source>
-        <translation type="unfinished"></translation>
+        <translation>論文の公称 ARKit レート</translation>
     </message>
     <message>
         <source>MediaPipe blend-shape CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>MediaPipe のブレンドシェイプ CSV</translation>
     </message>
     <message>
         <source>a webcam&apos;s usual rate</source>
-        <translation type="unfinished"></translation>
+        <translation>Web カメラの一般的なレート</translation>
     </message>
     <message>
         <source>the track has no ARKit blend-shape channel to write</source>
-        <translation type="unfinished"></translation>
+        <translation>トラックに書き出せる ARKit ブレンドシェイプのチャンネルがありません</translation>
     </message>
     <message>
         <source>blend shapes absent from the track written as 0: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>トラックにないブレンドシェイプは 0 として書き出しました: %1</translation>
     </message>
     <message>
         <source>rotations absent from the track written as 0: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>トラックにない回転は 0 として書き出しました: %1</translation>
     </message>
     <message>
         <source>cannot write: %1</source>
-        <translation type="unfinished">書き込めません: %1</translation>
+        <translation>書き込めません: %1</translation>
     </message>
     <message>
         <source>write failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>書き込みに失敗しました: %1</translation>
     </message>
     <message>
         <source>the track has no rate: Live Link Face timecodes need one</source>
-        <translation type="unfinished"></translation>
+        <translation>トラックにレートがありません: Live Link Face のタイムコードにはレートが必要です</translation>
     </message>
     <message>
         <source>timecode rate %1 fps for a track at %2 Hz (timecodes count whole frames per second)</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 Hz のトラックにタイムコードレート %1 fps（タイムコードは 1 秒あたりの整数フレームで数えます）</translation>
     </message>
     <message>
         <source>%1 NaN values in valid samples written as empty cells</source>
-        <translation type="unfinished"></translation>
+        <translation>有効なサンプル中の NaN 値 %1 個を空のセルとして書き出しました</translation>
     </message>
     <message>
         <source>%1 invalid samples written with their values (the paper&apos;s layout cannot mark them)</source>
-        <translation type="unfinished"></translation>
+        <translation>無効なサンプル %1 個を値のまま書き出しました（論文のレイアウトでは無効を示せません）</translation>
     </message>
     <message>
         <source>%1 NaN values written as empty cells</source>
-        <translation type="unfinished"></translation>
+        <translation>NaN 値 %1 個を空のセルとして書き出しました</translation>
     </message>
     <message>
         <source>holds NUL bytes: a binary file, not delimited text</source>
-        <translation type="unfinished"></translation>
+        <translation>NUL バイトを含みます: 区切りテキストではなくバイナリファイルです</translation>
     </message>
     <message>
         <source>empty file: expected a header row</source>
-        <translation type="unfinished"></translation>
+        <translation>空のファイルです: ヘッダー行が必要です</translation>
     </message>
     <message>
         <source>expected a finite number in column &apos;%1&apos;, found &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>列 &apos;%1&apos; に有限の数値が必要ですが、&apos;%2&apos; がありました</translation>
     </message>
     <message>
         <source>expected %1 fields as in the header, found more</source>
-        <translation type="unfinished"></translation>
+        <translation>ヘッダーと同じ %1 個のフィールドが必要ですが、それより多くあります</translation>
     </message>
     <message>
         <source>expected %1 fields as in the header, found %2: truncated row</source>
-        <translation type="unfinished"></translation>
+        <translation>ヘッダーと同じ %1 個のフィールドが必要ですが、%2 個でした: 行が途中で切れています</translation>
     </message>
     <message>
         <source>expected a number in column &apos;%1&apos;, found &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>列 &apos;%1&apos; に数値が必要ですが、&apos;%2&apos; がありました</translation>
     </message>
     <message>
         <source>not a NumPy .npy file (no \x93NUMPY magic)</source>
-        <translation type="unfinished"></translation>
+        <translation>NumPy の .npy ファイルではありません（\x93NUMPY のマジックがありません）</translation>
     </message>
     <message>
         <source>truncated .npy header</source>
-        <translation type="unfinished"></translation>
+        <translation>.npy ヘッダーが途中で切れています</translation>
     </message>
     <message>
         <source>.npy format version %1 is not supported (1 to 3 are)</source>
-        <translation type="unfinished"></translation>
+        <translation>.npy 形式のバージョン %1 には対応していません（対応は 1～3）</translation>
     </message>
     <message>
         <source>truncated .npy header: %1 bytes announced, %2 present</source>
-        <translation type="unfinished"></translation>
+        <translation>.npy ヘッダーが途中で切れています: %1 バイトと宣言され、%2 バイトしかありません</translation>
     </message>
     <message>
         <source>.npy header lacks descr, fortran_order or shape: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>.npy ヘッダーに descr、fortran_order、shape のいずれかがありません: %1</translation>
     </message>
     <message>
         <source>.npy shape &apos;(%1)&apos; is not a tuple of sizes</source>
-        <translation type="unfinished"></translation>
+        <translation>.npy の shape &apos;(%1)&apos; がサイズのタプルではありません</translation>
     </message>
     <message>
         <source>expected an array of N x 52 blend shapes, found shape (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>N x 52 のブレンドシェイプ配列が必要ですが、shape (%1) でした</translation>
     </message>
     <message>
         <source>expected float32 or float64 values (&apos;&lt;f4&apos;, &apos;&lt;f8&apos;), found dtype &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>float32 か float64 の値（&apos;&lt;f4&apos;、&apos;&lt;f8&apos;）が必要ですが、dtype &apos;%1&apos; でした</translation>
     </message>
     <message>
         <source>unknown byte order in dtype &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>dtype &apos;%1&apos; のバイト順が不明です</translation>
     </message>
     <message>
         <source>truncated: shape (%1, %2) of %3 needs %4 bytes of data, the file has %5</source>
-        <translation type="unfinished"></translation>
+        <translation>途中で切れています: %3 の shape (%1, %2) には %4 バイトのデータが必要ですが、ファイルは %5 バイトです</translation>
     </message>
     <message>
         <source>EmoTalk .npy, %1 x %2 %3%4, alphabetical ARKit order reordered to canonical</source>
-        <translation type="unfinished"></translation>
+        <translation>EmoTalk .npy、%1 x %2 %3%4、アルファベット順の ARKit を標準の順に並べ替えました</translation>
     </message>
     <message>
         <source> (Fortran order)</source>
-        <translation type="unfinished"></translation>
+        <translation>（Fortran 順）</translation>
     </message>
     <message>
         <source>rate %1 Hz given by the caller</source>
-        <translation type="unfinished"></translation>
+        <translation>呼び出し側が指定したレート %1 Hz</translation>
     </message>
     <message>
         <source>rate %1 Hz (EmoTalk&apos;s output rate; the file has no time)</source>
-        <translation type="unfinished"></translation>
+        <translation>レート %1 Hz（EmoTalk の出力レート。ファイルに時刻はありません）</translation>
     </message>
     <message>
         <source>%1 samples with NaN or infinite values marked invalid (NaN)</source>
-        <translation type="unfinished"></translation>
+        <translation>NaN または無限大の値を含む %1 サンプルを無効（NaN）にしました</translation>
     </message>
     <message>
         <source>file of %1 bytes is larger than the %2 bytes this format may have</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 バイトのファイルは、この形式の上限 %2 バイトを超えています</translation>
     </message>
     <message>
         <source>file of %1 bytes does not fit in the %2 bytes of memory available</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 バイトのファイルは、使用可能なメモリ %2 バイトに収まりません</translation>
     </message>
     <message>
         <source>cannot open: %1</source>
-        <translation type="unfinished">開けません: %1</translation>
+        <translation>開けません: %1</translation>
     </message>
     <message>
         <source>read error: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>読み込みエラー: %1</translation>
     </message>
     <message>
         <source>%1 rows x %2 columns need %3 MB, more than the %4 MB of memory available</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 行 x %2 列には %3 MB が必要で、使用可能なメモリ %4 MB を超えます</translation>
     </message>
     <message>
         <source>a video, not a track (probe it with probeVideo)</source>
-        <translation type="unfinished"></translation>
+        <translation>トラックではなく動画です（probeVideo で調べてください）</translation>
     </message>
     <message>
         <source>a timecode table (Filename, Timecode), not a track</source>
-        <translation type="unfinished"></translation>
+        <translation>トラックではなくタイムコード表（Filename, Timecode）です</translation>
     </message>
     <message>
         <source>unrecognised format: expected an OpenFace, Live Link Face, blend-shape CSV, EmoTalk .npy, MediaPipe or Audio2Face file</source>
-        <translation type="unfinished"></translation>
+        <translation>認識できない形式です: OpenFace、Live Link Face、ブレンドシェイプ CSV、EmoTalk .npy、MediaPipe、Audio2Face のファイルが必要です</translation>
     </message>
     <message>
         <source>unknown format</source>
-        <translation type="unfinished"></translation>
+        <translation>不明な形式</translation>
     </message>
     <message>
         <source>invalid JSON: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>JSON が不正です: %1</translation>
     </message>
     <message>
         <source>expected a list of frames (or {&quot;frames&quot;: [...]}) of MediaPipe blend-shape results</source>
-        <translation type="unfinished"></translation>
+        <translation>MediaPipe のブレンドシェイプ結果のフレームのリスト（または {&quot;frames&quot;: [...]}）が必要です</translation>
     </message>
     <message>
         <source>no frame holds blend-shape categories ({&quot;categoryName&quot;: ..., &quot;score&quot;: ...})</source>
-        <translation type="unfinished"></translation>
+        <translation>ブレンドシェイプのカテゴリ（{&quot;categoryName&quot;: ..., &quot;score&quot;: ...}）を持つフレームがありません</translation>
     </message>
     <message>
         <source>frame %1 is not a JSON object</source>
-        <translation type="unfinished"></translation>
+        <translation>フレーム %1 が JSON オブジェクトではありません</translation>
     </message>
     <message>
         <source>frame %1: timestamp %2 s is earlier than the previous frame&apos;s %3 s</source>
-        <translation type="unfinished"></translation>
+        <translation>フレーム %1: タイムスタンプ %2 秒が前のフレームの %3 秒より前です</translation>
     </message>
     <message>
         <source>frame %1: category &apos;%2&apos; has no numeric score</source>
-        <translation type="unfinished"></translation>
+        <translation>フレーム %1: カテゴリ &apos;%2&apos; に数値のスコアがありません</translation>
     </message>
     <message>
         <source>%1 of %2 frames have a timestamp: expected all or none</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 フレーム中 %1 フレームにタイムスタンプがあります: すべてにあるか、どれにもないかのどちらかが必要です</translation>
     </message>
     <message>
         <source>MediaPipe blend-shape JSON, %1 frames</source>
-        <translation type="unfinished"></translation>
+        <translation>MediaPipe のブレンドシェイプ JSON、%1 フレーム</translation>
     </message>
     <message>
         <source>%1 frames without a face marked invalid (NaN)</source>
-        <translation type="unfinished"></translation>
+        <translation>顔のない %1 フレームを無効（NaN）にしました</translation>
     </message>
     <message>
         <source>%1 frames lacking some categories marked invalid (missing ones NaN)</source>
-        <translation type="unfinished"></translation>
+        <translation>一部のカテゴリがない %1 フレームを無効にしました（ないものは NaN）</translation>
     </message>
     <message>
         <source>timestamps from the frames; measured rate %1 Hz</source>
-        <translation type="unfinished"></translation>
+        <translation>タイムスタンプはフレームから。実測レート %1 Hz</translation>
     </message>
     <message>
         <source>frames carry no timestamps: %1 Hz assumed</source>
-        <translation type="unfinished"></translation>
+        <translation>フレームにタイムスタンプがありません: %1 Hz と仮定</translation>
     </message>
     <message>
         <source>expected an Audio2Face export object with &apos;facsNames&apos; and &apos;weightMat&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;facsNames&apos; と &apos;weightMat&apos; を持つ Audio2Face のエクスポートオブジェクトが必要です</translation>
     </message>
     <message>
         <source>numPoses is %1 but facsNames lists %2 names</source>
-        <translation type="unfinished"></translation>
+        <translation>numPoses は %1 ですが、facsNames には %2 個の名前があります</translation>
     </message>
     <message>
         <source>numFrames is %1 but weightMat has %2 rows</source>
-        <translation type="unfinished"></translation>
+        <translation>numFrames は %1 ですが、weightMat は %2 行です</translation>
     </message>
     <message>
         <source>expected a positive &apos;exportFps&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>正の &apos;exportFps&apos; が必要です</translation>
     </message>
     <message>
         <source>weightMat row %1 has %2 values, expected numPoses = %3</source>
-        <translation type="unfinished"></translation>
+        <translation>weightMat の %1 行目には %2 個の値があります。numPoses = %3 個が必要です</translation>
     </message>
     <message>
         <source>weightMat row %1, pose %2 (&apos;%3&apos;): expected a number</source>
-        <translation type="unfinished"></translation>
+        <translation>weightMat の %1 行目、ポーズ %2（&apos;%3&apos;）: 数値が必要です</translation>
     </message>
     <message>
         <source>Audio2Face JSON export, %1 frames x %2 poses at exportFps %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Audio2Face の JSON エクスポート、%1 フレーム x %2 ポーズ、exportFps %3</translation>
     </message>
     <message>
         <source>not a JSON object: %1 at byte %2</source>
-        <translation type="unfinished"></translation>
+        <translation>JSON オブジェクトではありません: バイト %2 で %1</translation>
     </message>
     <message>
         <source>expected a positive number &apos;fps&apos; (the take&apos;s timecode rate)</source>
-        <translation type="unfinished"></translation>
+        <translation>正の数値 &apos;fps&apos;（テイクのタイムコードレート）が必要です</translation>
     </message>
     <message>
         <source>no &apos;Timecode&apos; column: not a Live Link Face CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;Timecode&apos; 列がありません: Live Link Face の CSV ではありません</translation>
     </message>
     <message>
         <source>expected a date-time YYYY-MM-DD HH:MM:SS.ffffff in column &apos;Timecode&apos; like the first row, found &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>列 &apos;Timecode&apos; には最初の行と同じ日時 YYYY-MM-DD HH:MM:SS.ffffff が必要ですが、&apos;%1&apos; がありました</translation>
     </message>
     <message>
         <source>expected a timecode HH:MM:SS:FF.sss in column &apos;Timecode&apos;, found &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>列 &apos;Timecode&apos; にはタイムコード HH:MM:SS:FF.sss が必要ですが、&apos;%1&apos; がありました</translation>
     </message>
     <message>
         <source>expected a non-negative whole number in column &apos;%1&apos;, found &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>列 &apos;%1&apos; には 0 以上の整数が必要ですが、&apos;%2&apos; がありました</translation>
     </message>
     <message>
         <source>Live Link Face CSV, header &apos;%1&apos;%2</source>
-        <translation type="unfinished"></translation>
+        <translation>Live Link Face の CSV、ヘッダー &apos;%1&apos;%2</translation>
     </message>
     <message>
         <source>without a count column</source>
-        <translation type="unfinished"></translation>
+        <translation>カウント列なし</translation>
     </message>
     <message>
         <source>%1 rows with %2 = 0 (tracking lost) marked invalid, values NaN</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 = 0（トラッキング喪失）の %1 行を無効にしました。値は NaN</translation>
     </message>
     <message>
         <source>%1 rows with missing values marked invalid (missing cells are NaN)</source>
-        <translation type="unfinished"></translation>
+        <translation>値の欠けた %1 行を無効にしました（欠けたセルは NaN）</translation>
     </message>
     <message>
         <source>date-time is earlier than the previous row&apos;s</source>
-        <translation type="unfinished"></translation>
+        <translation>日時が前の行より前です</translation>
     </message>
     <message>
         <source>date-time timecodes (the paper&apos;s preprocessed layout); measured %1 Hz, nominal %2 Hz</source>
-        <translation type="unfinished"></translation>
+        <translation>日時のタイムコード（論文の前処理済みレイアウト）。実測 %1 Hz、公称 %2 Hz</translation>
     </message>
     <message>
         <source>timecode rate %1 fps from %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 からのタイムコードレート %1 fps</translation>
     </message>
     <message>
         <source>frame number %1 does not exist at the %2 fps of %3</source>
-        <translation type="unfinished"></translation>
+        <translation>フレーム番号 %1 は %3 の %2 fps には存在しません</translation>
     </message>
     <message>
         <source>frame number %1 is above any timecode rate (at most 120 fps)</source>
-        <translation type="unfinished"></translation>
+        <translation>フレーム番号 %1 はどのタイムコードレートも超えています（最大 120 fps）</translation>
     </message>
     <message>
         <source>timecode rate %1 fps inferred from the largest frame number %2 (no take.json)%3</source>
-        <translation type="unfinished"></translation>
+        <translation>最大のフレーム番号 %2 から推定したタイムコードレート %1 fps（take.json なし）%3</translation>
     </message>
     <message>
         <source>; uncertain: the take is shorter than one second</source>
-        <translation type="unfinished"></translation>
+        <translation>。不確か: テイクが 1 秒より短いためです</translation>
     </message>
     <message>
         <source>timecode is earlier than the previous row&apos;s</source>
-        <translation type="unfinished"></translation>
+        <translation>タイムコードが前の行より前です</translation>
     </message>
     <message>
         <source>timecode wraps past midnight %1 time(s): continued on the next day</source>
-        <translation type="unfinished"></translation>
+        <translation>タイムコードが午前 0 時を %1 回またいでいます: 翌日に続くものとしました</translation>
     </message>
     <message>
         <source>rows step %1 timecode frames: %2 samples/s on a %3 fps timecode</source>
-        <translation type="unfinished"></translation>
+        <translation>行は %1 タイムコードフレームずつ進みます: %3 fps のタイムコードで毎秒 %2 サンプル</translation>
     </message>
     <message>
         <source>measured rate %1 Hz ((N - 1) / span)</source>
-        <translation type="unfinished"></translation>
+        <translation>実測レート %1 Hz（(N - 1) / 区間）</translation>
     </message>
     <message>
         <source>starts at timecode %1</source>
-        <translation type="unfinished"></translation>
+        <translation>タイムコード %1 から始まります</translation>
     </message>
     <message>
         <source>nominal rate %1 Hz given by the caller</source>
-        <translation type="unfinished"></translation>
+        <translation>呼び出し側が指定した公称レート %1 Hz</translation>
     </message>
     <message>
         <source>no &apos;timestamp&apos; column (nor &apos;face&apos; of single-image output): not an OpenFace CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;timestamp&apos; 列（単一画像出力の &apos;face&apos; 列も）がありません: OpenFace の CSV ではありません</translation>
     </message>
     <message>
         <source>columns &apos;%1&apos; and &apos;%2&apos; are the same action unit</source>
-        <translation type="unfinished"></translation>
+        <translation>列 &apos;%1&apos; と &apos;%2&apos; は同じアクションユニットです</translation>
     </message>
     <message>
         <source>single-image output: one row per detected face, no timestamps</source>
-        <translation type="unfinished"></translation>
+        <translation>単一画像の出力: 検出した顔ごとに 1 行、タイムスタンプなし</translation>
     </message>
     <message>
         <source>timestamp %1 s is earlier than the previous row&apos;s %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>タイムスタンプ %1 秒が前の行の %2 秒より前です</translation>
     </message>
     <message>
         <source>&apos;, &apos; separator</source>
-        <translation type="unfinished"></translation>
+        <translation>区切り &apos;, &apos;</translation>
     </message>
     <message>
         <source>&apos;,&apos; separator</source>
-        <translation type="unfinished"></translation>
+        <translation>区切り &apos;,&apos;</translation>
     </message>
     <message>
         <source>2018 header (no face_id, no gaze_angle)</source>
-        <translation type="unfinished"></translation>
+        <translation>2018 年のヘッダー（face_id なし、gaze_angle なし）</translation>
     </message>
     <message>
         <source>current header</source>
-        <translation type="unfinished"></translation>
+        <translation>現行のヘッダー</translation>
     </message>
     <message>
         <source>OpenFace CSV, %1; %2 AU columns, %3 channels</source>
-        <translation type="unfinished"></translation>
+        <translation>OpenFace の CSV、%1。AU 列 %2 個、チャンネル %3 個</translation>
     </message>
     <message>
         <source>%1 samples with success = 0 marked invalid (values kept)</source>
-        <translation type="unfinished"></translation>
+        <translation>success = 0 の %1 サンプルを無効にしました（値は保持）</translation>
     </message>
     <message>
         <source>%1 samples with confidence below %2 marked invalid (values kept)</source>
-        <translation type="unfinished"></translation>
+        <translation>confidence が %2 未満の %1 サンプルを無効にしました（値は保持）</translation>
     </message>
     <message>
         <source>%1 samples with empty or nan cells marked invalid (NaN)</source>
-        <translation type="unfinished"></translation>
+        <translation>空または nan のセルを含む %1 サンプルを無効（NaN）にしました</translation>
     </message>
     <message>
         <source>%1 rows of other faces than face_id %2 skipped</source>
-        <translation type="unfinished"></translation>
+        <translation>face_id %2 以外の顔の %1 行を読み飛ばしました</translation>
     </message>
     <message>
         <source>nominal rate %1 Hz measured from the timestamps as (N - 1) / span</source>
-        <translation type="unfinished"></translation>
+        <translation>タイムスタンプから (N - 1) / 区間 として測った公称レート %1 Hz</translation>
     </message>
     <message>
         <source>a rate above any face camera&apos;s: the timestamps may count frames of an image sequence, not seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>どの顔カメラよりも高いレートです: タイムスタンプが秒ではなく画像シーケンスのフレームを数えている可能性があります</translation>
     </message>
     <message>
         <source>expected the header Filename,Timecode</source>
-        <translation type="unfinished"></translation>
+        <translation>ヘッダー Filename,Timecode が必要です</translation>
     </message>
     <message>
         <source>expected %1 fields as in the header, found %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ヘッダーと同じ %1 個のフィールドが必要ですが、%2 個でした</translation>
     </message>
     <message>
         <source>expected a timecode HH:MM:SS:FF, found &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>タイムコード HH:MM:SS:FF が必要ですが、&apos;%1&apos; がありました</translation>
     </message>
     <message>
         <source>cannot open: no such file</source>
-        <translation type="unfinished"></translation>
+        <translation>開けません: ファイルがありません</translation>
     </message>
     <message>
         <source>OpenCV&apos;s FFmpeg backend cannot open this file as a video</source>
-        <translation type="unfinished"></translation>
+        <translation>OpenCV の FFmpeg バックエンドではこのファイルを動画として開けません</translation>
     </message>
     <message>
         <source>the video reports no frame rate</source>
-        <translation type="unfinished"></translation>
+        <translation>動画がフレームレートを報告しません</translation>
     </message>
     <message>
         <source>the video reports no frames</source>
-        <translation type="unfinished"></translation>
+        <translation>動画がフレーム数を報告しません</translation>
     </message>
     <message>
         <source>no X display (DISPLAY is not set): VTK on this system renders through GLX only; run under xvfb-run</source>
-        <translation type="unfinished"></translation>
+        <translation>X ディスプレイがありません（DISPLAY が未設定）: このシステムの VTK は GLX でしか描画しません。xvfb-run の下で実行してください</translation>
     </message>
     <message>
         <source>the X display %1 cannot be opened</source>
-        <translation type="unfinished"></translation>
+        <translation>X ディスプレイ %1 を開けません</translation>
     </message>
     <message>
         <source>Ground truth</source>
-        <translation type="unfinished">正解データ</translation>
+        <translation>正解データ</translation>
     </message>
     <message>
         <source>Prediction</source>
-        <translation type="unfinished">予測</translation>
+        <translation>予測</translation>
     </message>
     <message>
         <source>not an `aubs agree --json` output (expected &quot;frames&quot; and a &quot;labels&quot; array)</source>
-        <translation type="unfinished"></translation>
+        <translation>`aubs agree --json` の出力ではありません（&quot;frames&quot; と &quot;labels&quot; 配列が必要です）</translation>
     </message>
     <message>
         <source>only the channels asked for were read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>要求したチャンネルだけを読みました: %1</translation>
     </message>
     <message>
         <source>only the channels asked for were read: %1 columns skipped</source>
-        <translation type="unfinished"></translation>
+        <translation>要求したチャンネルだけを読みました: %1 列を読み飛ばしました</translation>
+    </message>
+    <message>
+        <source>no such file or folder (expected an .eaf file or a folder of them)</source>
+        <translation>そのようなファイルやフォルダーはありません（.eaf ファイルかそのフォルダーが必要です）</translation>
+    </message>
+    <message>
+        <source>no tier &apos;%1&apos;</source>
+        <translation>ティア &apos;%1&apos; がありません</translation>
+    </message>
+    <message>
+        <source>no annotations for recording %1 (expected %1.eaf)</source>
+        <translation>収録 %1 のアノテーションがありません（%1.eaf が必要です）</translation>
+    </message>
+    <message>
+        <source>%1; the file has the tiers: %2</source>
+        <translation>%1。ファイルにあるティア: %2</translation>
     </message>
 </context>
 <context>
@@ -795,6 +811,29 @@
     <message>
         <source>points</source>
         <translation>ポイント</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::AtomicWrite</name>
+    <message>
+        <source>unknown error</source>
+        <translation>不明なエラー</translation>
+    </message>
+    <message>
+        <source>is a folder, not a file</source>
+        <translation>ファイルではなくフォルダーです</translation>
+    </message>
+    <message>
+        <source>is read-only (mode %1): not replaced</source>
+        <translation>読み取り専用です（モード %1）: 置き換えませんでした</translation>
+    </message>
+    <message>
+        <source>cannot write: %1</source>
+        <translation>書き込めません: %1</translation>
+    </message>
+    <message>
+        <source>is also an input (%1): an output never replaces an input</source>
+        <translation>入力でもあります（%1）: 出力が入力を置き換えることはありません</translation>
     </message>
 </context>
 <context>
@@ -1216,7 +1255,7 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Channels</source>
-        <translation type="unfinished">チャンネル</translation>
+        <translation>チャンネル</translation>
     </message>
     <message>
         <source>Method</source>
@@ -1228,7 +1267,7 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Offset</source>
-        <translation type="unfinished">オフセット</translation>
+        <translation>オフセット</translation>
     </message>
     <message>
         <source>clock time (s)</source>
@@ -1477,7 +1516,7 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished">キャンセル</translation>
+        <translation>キャンセル</translation>
     </message>
     <message>
         <source>%1: %2 of %3 files (%4 frames) in %5 s, inference %6 s%7</source>
@@ -1900,33 +1939,6 @@ Predictions: %2</source>
     </message>
 </context>
 <context>
-    <name>aubs::annotation</name>
-    <message>
-        <source>There is no tier named &apos;%1&apos;.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>cannot write: %1</source>
-        <translation type="unfinished">書き込めません: %1</translation>
-    </message>
-    <message>
-        <source>no such file or folder (expected an .eaf file or a folder of them)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>no tier &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>no annotations for recording %1 (expected %1.eaf)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1; the file has the tiers: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
     <name>aubs::annotation::AnnotationDocument</name>
     <message>
         <source>Annotation times must be finite numbers.</source>
@@ -2036,582 +2048,1250 @@ Predictions: %2</source>
         <source>Replace annotations</source>
         <translation>アノテーションの置き換え</translation>
     </message>
+    <message>
+        <source>There is no tier named &apos;%1&apos;.</source>
+        <translation>&apos;%1&apos; という名前のティアはありません。</translation>
+    </message>
 </context>
 <context>
-    <name>aubs::annotation::EafParser</name>
+    <name>aubs::annotation::Eaf</name>
     <message>
         <source>expected an XML document</source>
-        <translation type="unfinished"></translation>
+        <translation>XML 文書が必要です</translation>
     </message>
     <message>
         <source>expected ANNOTATION_DOCUMENT as the root element, found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ルート要素は ANNOTATION_DOCUMENT である必要がありますが、%1 でした</translation>
     </message>
     <message>
         <source>%1 needs the attribute %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 には属性 %2 が必要です</translation>
     </message>
     <message>
         <source>Element %1 is not part of EAF 3.0; it was kept as it is.</source>
-        <translation type="unfinished"></translation>
+        <translation>要素 %1 は EAF 3.0 にありません。そのまま保持しました。</translation>
     </message>
     <message>
         <source>TIME_UNITS must be milliseconds, PAL-frames or NTSC-frames, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>TIME_UNITS は milliseconds、PAL-frames、NTSC-frames のいずれかで、&apos;%1&apos; ではいけません</translation>
     </message>
     <message>
         <source>Times were given in %1; the studio writes milliseconds.</source>
-        <translation type="unfinished"></translation>
+        <translation>時刻は %1 で与えられていました。スタジオはミリ秒で書き出します。</translation>
     </message>
     <message>
         <source>%1 must be a whole number, not &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 は整数である必要があり、&apos;%2&apos; ではいけません</translation>
     </message>
     <message>
         <source>TIME_ORDER holds TIME_SLOT elements only, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>TIME_ORDER が持てるのは TIME_SLOT 要素だけで、%1 は持てません</translation>
     </message>
     <message>
         <source>time slot %1 is defined twice</source>
-        <translation type="unfinished"></translation>
+        <translation>タイムスロット %1 が 2 回定義されています</translation>
     </message>
     <message>
         <source>TIER holds ANNOTATION elements only, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>TIER が持てるのは ANNOTATION 要素だけで、%1 は持てません</translation>
     </message>
     <message>
         <source>expected ALIGNABLE_ANNOTATION or REF_ANNOTATION, found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ALIGNABLE_ANNOTATION か REF_ANNOTATION が必要ですが、%1 でした</translation>
     </message>
     <message>
         <source>The %1 attribute of single annotations is not kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>個々のアノテーションの %1 属性は保持されません。</translation>
     </message>
     <message>
         <source>The EXT_REF of controlled vocabularies is not kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>統制語彙の EXT_REF は保持されません。</translation>
     </message>
     <message>
         <source>Vocabulary %1 has values in several languages; only %2 is kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>語彙 %1 は複数の言語の値を持っています。%2 だけを保持します。</translation>
     </message>
     <message>
         <source>%1 time slots had no time value; they were placed evenly between their aligned neighbours and are written back aligned.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 個のタイムスロットに時刻がありませんでした。時刻のある前後のスロットの間に均等に配置し、時刻付きで書き戻します。</translation>
     </message>
     <message>
         <source>annotation id %1 is used twice</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーション ID %1 が 2 回使われています</translation>
     </message>
     <message>
         <source>the PREVIOUS_ANNOTATION chain of annotation %1 is broken</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーション %1 の PREVIOUS_ANNOTATION の連鎖が途切れています</translation>
     </message>
     <message>
         <source>annotation %1 refers to an unknown time slot %2</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーション %1 が不明なタイムスロット %2 を参照しています</translation>
     </message>
     <message>
         <source>annotation %1 ends before it starts</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーション %1 が始まる前に終わっています</translation>
     </message>
     <message>
         <source>annotation %1 refers to an unknown annotation %2</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーション %1 が不明なアノテーション %2 を参照しています</translation>
     </message>
     <message>
         <source>annotation %1 refers to itself through its parents</source>
-        <translation type="unfinished"></translation>
+        <translation>アノテーション %1 が親をたどって自分自身を参照しています</translation>
     </message>
     <message>
         <source>annotation %1 on tier %2 must hold a number, not &apos;%3&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア %2 のアノテーション %1 は数値である必要があり、&apos;%3&apos; ではいけません</translation>
     </message>
     <message>
         <source>tier %1 refers to an unknown linguistic type %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア %1 が不明な言語タイプ %2 を参照しています</translation>
     </message>
     <message>
         <source>linguistic type %1 refers to an unknown vocabulary %2</source>
-        <translation type="unfinished"></translation>
+        <translation>言語タイプ %1 が不明な語彙 %2 を参照しています</translation>
     </message>
     <message>
         <source>tier id %1 is used twice</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア ID %1 が 2 回使われています</translation>
     </message>
-</context>
-<context>
-    <name>aubs::annotation::EafWriter</name>
     <message>
         <source>EAF stores whole milliseconds: finer times were rounded.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Annotations of symbolic tier %1 outside any annotation of %2 were left out.</source>
-        <translation type="unfinished"></translation>
+        <translation>EAF はミリ秒単位の整数で保存します: より細かい時刻は丸めました。</translation>
     </message>
     <message>
         <source>tier &apos;%1&apos; is bound to vocabulary &apos;%2&apos;, which the annotations do not hold: written without it</source>
-        <translation type="unfinished"></translation>
+        <translation>ティア &apos;%1&apos; は語彙 &apos;%2&apos; に結び付いていますが、アノテーションにその語彙がありません: 語彙なしで書き出しました</translation>
+    </message>
+    <message>
+        <source>Annotations of symbolic tier %1 outside any annotation of %2 were left out.</source>
+        <translation>シンボリックティア %1 のアノテーションのうち、%2 のどのアノテーションにも含まれないものは除外しました。</translation>
+    </message>
+    <message>
+        <source>cannot write: %1</source>
+        <translation>書き込めません: %1</translation>
     </message>
 </context>
 <context>
-    <name>aubs::infer</name>
+    <name>aubs::cli::Main</name>
+    <message>
+        <source>Usage: aubs &lt;command&gt; [options]
+
+aubs-studio&apos;s command line: inspect, convert, align and measure facial
+action-unit and ARKit blend-shape data.
+
+Commands:
+</source>
+        <translation>使い方: aubs &lt;コマンド&gt; [オプション]
+
+aubs-studio のコマンドライン: 顔のアクションユニットと ARKit ブレンドシェイプの
+データを調べ、変換し、位置合わせし、評価します。
+
+コマンド:
+</translation>
+    </message>
+    <message>
+        <source>
+`aubs &lt;command&gt; --help` describes each command.
+Exit codes: 0 success, 1 internal failure, 2 bad input or usage.
+</source>
+        <translation>
+`aubs &lt;コマンド&gt; --help` で各コマンドの説明を表示します。
+終了コード: 0 成功、1 内部エラー、2 不正な入力または使い方。
+</translation>
+    </message>
+    <message>
+        <source>aubs: unknown command &apos;%1&apos; (see aubs --help)</source>
+        <translation>aubs: 不明なコマンド &apos;%1&apos; です（aubs --help を参照）</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::Support</name>
+    <message>
+        <source>--jobs expects a whole number of at least 1, got &apos;%1&apos;</source>
+        <translation>--jobs には 1 以上の整数が必要ですが、&apos;%1&apos; でした</translation>
+    </message>
+    <message>
+        <source>--shard expects K/N with 1 &lt;= K &lt;= N, got &apos;%1&apos;</source>
+        <translation>--shard には 1 &lt;= K &lt;= N の K/N が必要ですが、&apos;%1&apos; でした</translation>
+    </message>
+    <message>
+        <source>%1 expects a positive number, got &apos;%2&apos;</source>
+        <translation>%1 には正の数値が必要ですが、&apos;%2&apos; でした</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::agree</name>
+    <message>
+        <source>no tier named &apos;%1&apos; (the file has: %2)</source>
+        <translation>&apos;%1&apos; という名前のティアがありません（ファイルにあるもの: %2）</translation>
+    </message>
+    <message>
+        <source>reference: %1   other: %2   frames: %3</source>
+        <translation>基準: %1   比較: %2   フレーム: %3</translation>
+    </message>
+    <message>
+        <source> (%1 skipped: tracking failed)</source>
+        <translation>（%1 はトラッキング失敗のため除外）</translation>
+    </message>
+    <message>
+        <source>label</source>
+        <translation>ラベル</translation>
+    </message>
+    <message>
+        <source>name</source>
+        <translation>名前</translation>
+    </message>
+    <message>
+        <source>kappa</source>
+        <translation>カッパ</translation>
+    </message>
+    <message>
+        <source>prec</source>
+        <translation>適合率</translation>
+    </message>
+    <message>
+        <source>recall</source>
+        <translation>再現率</translation>
+    </message>
+    <message>
+        <source>F1</source>
+        <translation>F1</translation>
+    </message>
+    <message>
+        <source>events</source>
+        <translation>イベント</translation>
+    </message>
+    <message>
+        <source>matched</source>
+        <translation>一致</translation>
+    </message>
+    <message>
+        <source>|onset| s</source>
+        <translation>|オンセット| s</translation>
+    </message>
+    <message>
+        <source>|offset| s</source>
+        <translation>|オフセット| s</translation>
+    </message>
+    <message>
+        <source>ELAN file holding the reference coding.</source>
+        <translation>基準のコーディングを持つ ELAN ファイル。</translation>
+    </message>
+    <message>
+        <source>The reference tier (FACS labels such as AU12, 12 or 12C).</source>
+        <translation>基準のティア（AU12、12、12C などの FACS ラベル）。</translation>
+    </message>
+    <message>
+        <source>Compare with this OpenFace CSV (AUxx_c presence by default).</source>
+        <translation>この OpenFace CSV と比較します（既定では AUxx_c の有無）。</translation>
+    </message>
+    <message>
+        <source>With --openface: present where AUxx_r &gt;= X instead of AUxx_c.</source>
+        <translation>--openface と併用: AUxx_c の代わりに AUxx_r &gt;= X を出現とみなします。</translation>
+    </message>
+    <message>
+        <source>Compare with a second coder&apos;s tier in this ELAN file (default: --eaf).</source>
+        <translation>この ELAN ファイルにある 2 人目のコーダーのティアと比較します（既定: --eaf）。</translation>
+    </message>
+    <message>
+        <source>The second coder&apos;s tier.</source>
+        <translation>2 人目のコーダーのティア。</translation>
+    </message>
+    <message>
+        <source>Frames per second: the frame grid for two coders (default 30); with --openface, overrides the CSV&apos;s rate.</source>
+        <translation>毎秒のフレーム数: 2 人のコーダーを比べるフレームの格子（既定 30）。--openface では CSV のレートを上書きします。</translation>
+    </message>
+    <message>
+        <source>Print a JSON object instead of the table.</source>
+        <translation>表の代わりに JSON オブジェクトを出力します。</translation>
+    </message>
+    <message>
+        <source>Agreement per action unit (or label): frame-wise Cohen&apos;s kappa, precision, recall and F1 with the first tier as reference, and event-level onset/offset errors of events matched by overlap. Either a coding tier against OpenFace (--openface), or two coders&apos; tiers (--tier2, optionally in --eaf2). See docs/annotation.md.</source>
+        <translation>アクションユニット（またはラベル）ごとの一致度: 最初のティアを基準としたフレーム単位の Cohen のカッパ、適合率、再現率、F1、および重なりで対応付けたイベントの開始・終了の誤差。コーディングのティアと OpenFace（--openface）、または 2 人のコーダーのティア（--tier2、必要なら --eaf2 の中）を比べます。docs/annotation.md を参照。</translation>
+    </message>
+    <message>
+        <source>--eaf and --tier are required</source>
+        <translation>--eaf と --tier が必要です</translation>
+    </message>
+    <message>
+        <source>give either --openface or --tier2</source>
+        <translation>--openface か --tier2 のどちらかを指定してください</translation>
+    </message>
+    <message>
+        <source>--threshold applies to --openface only</source>
+        <translation>--threshold は --openface にだけ使えます</translation>
+    </message>
+    <message>
+        <source>--threshold needs a number</source>
+        <translation>--threshold には数値が必要です</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::annotate</name>
+    <message>
+        <source>--%1 needs a number &gt;= 0</source>
+        <translation>--%1 には 0 以上の数値が必要です</translation>
+    </message>
+    <message>
+        <source>auto needs --out FILE.eaf</source>
+        <translation>auto には --out FILE.eaf が必要です</translation>
+    </message>
+    <message>
+        <source>--prediction and --ground-truth go together</source>
+        <translation>--prediction と --ground-truth は一緒に指定します</translation>
+    </message>
+    <message>
+        <source>give --openface, --tracking, or --prediction with --ground-truth</source>
+        <translation>--openface、--tracking、または --prediction と --ground-truth を指定してください</translation>
+    </message>
+    <message>
+        <source>OpenFace tracking lost</source>
+        <translation>OpenFace のトラッキング喪失</translation>
+    </message>
+    <message>
+        <source>tracking lost: %1</source>
+        <translation>トラッキング喪失: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2 annotations</source>
+        <translation>%1: アノテーション %2 個</translation>
+    </message>
+    <message>
+        <source>wrote %1</source>
+        <translation>%1 を書き出しました</translation>
+    </message>
+    <message>
+        <source>export needs --eaf FILE and --out FILE (.tsv, .txt or .csv)</source>
+        <translation>export には --eaf FILE と --out FILE（.tsv、.txt、.csv）が必要です</translation>
+    </message>
+    <message>
+        <source>cannot write: %1</source>
+        <translation>書き込めません: %1</translation>
+    </message>
+    <message>
+        <source>info needs --eaf FILE</source>
+        <translation>info には --eaf FILE が必要です</translation>
+    </message>
+    <message>
+        <source>media %1 (%2), offset %3 s</source>
+        <translation>メディア %1（%2）、オフセット %3 秒</translation>
+    </message>
+    <message>
+        <source>tier %1 [%2]%3: %4 annotations, %5 labels</source>
+        <translation>ティア %1 [%2]%3: アノテーション %4 個、ラベル %5 個</translation>
+    </message>
+    <message>
+        <source>, vocabulary %1</source>
+        <translation>、語彙 %1</translation>
+    </message>
+    <message>
+        <source>auto, export or info</source>
+        <translation>auto、export、info のいずれか</translation>
+    </message>
+    <message>
+        <source>auto: the .eaf to write; export: the .tsv/.txt (tab) or .csv to write.</source>
+        <translation>auto: 書き出す .eaf。export: 書き出す .tsv/.txt（タブ区切り）または .csv。</translation>
+    </message>
+    <message>
+        <source>auto: OpenFace CSV for AU presence events and tracking loss.</source>
+        <translation>auto: AU 出現イベントとトラッキング喪失に使う OpenFace CSV。</translation>
+    </message>
+    <message>
+        <source>auto: shortest AU event kept, seconds (default 0.1).</source>
+        <translation>auto: 残す AU イベントの最短の長さ、秒（既定 0.1）。</translation>
+    </message>
+    <message>
+        <source>auto: any track file whose invalid samples become a tier.</source>
+        <translation>auto: 無効なサンプルをティアにする任意のトラックファイル。</translation>
+    </message>
+    <message>
+        <source>auto: a predicted blend-shape track ...</source>
+        <translation>auto: 予測したブレンドシェイプのトラック ...</translation>
+    </message>
+    <message>
+        <source>... and its ground truth: marks where the error is large.</source>
+        <translation>... とその正解: 誤差が大きいところに印を付けます。</translation>
+    </message>
+    <message>
+        <source>auto: per-frame mean absolute error above which to mark (default 0.1).</source>
+        <translation>auto: 印を付けるフレームごとの平均絶対誤差のしきい値（既定 0.1）。</translation>
+    </message>
+    <message>
+        <source>auto: the video the tiers belong to (written as the media descriptor).</source>
+        <translation>auto: ティアが属する動画（メディア記述子として書き出します）。</translation>
+    </message>
+    <message>
+        <source>export, info: the ELAN file to read.</source>
+        <translation>export、info: 読み込む ELAN ファイル。</translation>
+    </message>
+    <message>
+        <source>export: frames per second of the frame columns (default 30).</source>
+        <translation>export: フレーム列の毎秒のフレーム数（既定 30）。</translation>
+    </message>
+    <message>
+        <source>export: the tiers to export, comma-separated (default all).</source>
+        <translation>export: 書き出すティア、カンマ区切り（既定はすべて）。</translation>
+    </message>
+    <message>
+        <source>info: print a JSON object.</source>
+        <translation>info: JSON オブジェクトを出力します。</translation>
+    </message>
+    <message>
+        <source>Annotation files. &apos;auto&apos; writes automatic tiers (OpenFace AU events, tracking loss, large prediction errors) to an ELAN .eaf for a coder to correct; &apos;export&apos; writes an .eaf&apos;s tiers as ELAN-style tab-delimited text with times in seconds and frames; &apos;info&apos; lists an .eaf&apos;s tiers. See docs/annotation.md.</source>
+        <translation>アノテーションファイル。&apos;auto&apos; は自動のティア（OpenFace の AU イベント、トラッキング喪失、予測の大きな誤差）を、コーダーが修正できるよう ELAN の .eaf に書き出します。&apos;export&apos; は .eaf のティアを、秒とフレームの時刻付きで ELAN 形式のタブ区切りテキストに書き出します。&apos;info&apos; は .eaf のティアを一覧にします。docs/annotation.md を参照。</translation>
+    </message>
+    <message>
+        <source>give one action: auto, export or info</source>
+        <translation>動作を 1 つ指定してください: auto、export、info</translation>
+    </message>
+    <message>
+        <source>unknown action &apos;%1&apos; (auto, export or info)</source>
+        <translation>不明な動作 &apos;%1&apos; です（auto、export、info）</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::convert</name>
+    <message>
+        <source>Blend-shape track to read (any readable format).</source>
+        <translation>読み込むブレンドシェイプのトラック（読める形式なら何でも）。</translation>
+    </message>
+    <message>
+        <source>CSV file to write (replaced atomically).</source>
+        <translation>書き出す CSV ファイル（アトミックに置き換えます）。</translation>
+    </message>
+    <message>
+        <source>Output layout: livelinkface (Timecode, BlendShapeCount, 61 channels; the default) or plain (the paper&apos;s 52 PascalCase columns, no time).</source>
+        <translation>出力のレイアウト: livelinkface（Timecode、BlendShapeCount、61 チャンネル。既定）または plain（論文の PascalCase の 52 列、時刻なし）。</translation>
+    </message>
+    <message>
+        <source>Read IN as this format instead of detecting it.</source>
+        <translation>IN を、形式を判定せずにこの形式として読みます。</translation>
+    </message>
+    <message>
+        <source>Nominal rate of IN in Hz, for inputs without one.</source>
+        <translation>IN の公称レート（Hz）。レートのない入力用。</translation>
+    </message>
+    <message>
+        <source>Converts a blend-shape track (Live Link Face, plain CSV, EmoTalk .npy, MediaPipe, Audio2Face)
+to a Live Link Face CSV or to the paper&apos;s 52-column CSV. Channels the input lacks are
+written as 0 and reported on stderr.</source>
+        <translation>ブレンドシェイプのトラック（Live Link Face、プレーン CSV、EmoTalk .npy、MediaPipe、Audio2Face）を
+Live Link Face の CSV または論文の 52 列の CSV に変換します。入力にないチャンネルは
+0 として書き出し、標準エラーに報告します。</translation>
+    </message>
+    <message>
+        <source>expected IN and OUT (see --help)</source>
+        <translation>IN と OUT が必要です（--help を参照）</translation>
+    </message>
+    <message>
+        <source>--format is livelinkface or plain, got &apos;%1&apos;</source>
+        <translation>--format は livelinkface か plain ですが、&apos;%1&apos; でした</translation>
+    </message>
+    <message>
+        <source>unknown track --input-format &apos;%1&apos;</source>
+        <translation>不明なトラックの --input-format &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>%1 is a %2 track, not blend shapes: only blend-shape tracks can be converted</source>
+        <translation>%1 はブレンドシェイプではなく %2 のトラックです: 変換できるのはブレンドシェイプのトラックだけです</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::infer</name>
+    <message>
+        <source>--openface %1 is neither a file nor a folder</source>
+        <translation>--openface %1 はファイルでもフォルダーでもありません</translation>
+    </message>
+    <message>
+        <source>--out %1: cannot create the folder</source>
+        <translation>--out %1: フォルダーを作成できません</translation>
+    </message>
+    <message>
+        <source>A .pth checkpoint of the paper&apos;s code, a .aubsmodel manifest, or &apos;baseline&apos; (the built-in FACS-to-ARKit mapping).</source>
+        <translation>論文のコードの .pth チェックポイント、.aubsmodel マニフェスト、または &apos;baseline&apos;（組み込みの FACS から ARKit への対応）。</translation>
+    </message>
+    <message>
+        <source>An OpenFace CSV, or a folder of them.</source>
+        <translation>OpenFace の CSV、またはそのフォルダー。</translation>
+    </message>
+    <message>
+        <source>Output CSV for one input; for a folder, the folder receiving _pred_&lt;key&gt;.csv files.</source>
+        <translation>1 つの入力では出力の CSV。フォルダーでは _pred_&lt;key&gt;.csv ファイルを受け取るフォルダー。</translation>
+    </message>
+    <message>
+        <source>Skip the model&apos;s moving average (the paper&apos;s models were trained with it).</source>
+        <translation>モデルの移動平均を省きます（論文のモデルは移動平均付きで学習されています）。</translation>
+    </message>
+    <message>
+        <source>For a .pth: GRUNetPack, GRUNet, GRUNetNeg or FCNet (default: from the file name, then the keys).</source>
+        <translation>.pth の場合: GRUNetPack、GRUNet、GRUNetNeg、FCNet のいずれか（既定: ファイル名から、次にキーから）。</translation>
+    </message>
+    <message>
+        <source>Predicts ARKit blend shapes from OpenFace action units with the paper&apos;s GRU, another network of its code, or the FACS baseline, writing the paper&apos;s 52-column CSVs.</source>
+        <translation>論文の GRU、そのコードの別のネットワーク、または FACS ベースラインで OpenFace のアクションユニットから ARKit のブレンドシェイプを予測し、論文の 52 列の CSV を書き出します。</translation>
+    </message>
+    <message>
+        <source>--%1 is required</source>
+        <translation>--%1 が必要です</translation>
+    </message>
+    <message>
+        <source>model: %1</source>
+        <translation>モデル: %1</translation>
+    </message>
+    <message>
+        <source>warning: %1</source>
+        <translation>警告: %1</translation>
+    </message>
+    <message>
+        <source>%1 predictions (%2 frames) by %3; reading %4 s, inference %5 s, writing %6 s; %7 failed</source>
+        <translation>%3 による予測 %1 件（%2 フレーム）。読み込み %4 秒、推論 %5 秒、書き出し %6 秒。失敗 %7 件</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::inspect</name>
+    <message>
+        <source>format</source>
+        <translation>形式</translation>
+    </message>
+    <message>
+        <source>entries</source>
+        <translation>項目</translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation>フレーム</translation>
+    </message>
+    <message>
+        <source>rate</source>
+        <translation>レート</translation>
+    </message>
+    <message>
+        <source>%1 fps</source>
+        <translation>%1 fps</translation>
+    </message>
+    <message>
+        <source>duration</source>
+        <translation>長さ</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>resolution</source>
+        <translation>解像度</translation>
+    </message>
+    <message>
+        <source>kind</source>
+        <translation>種類</translation>
+    </message>
+    <message>
+        <source>channels</source>
+        <translation>チャンネル</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>サンプル</translation>
+    </message>
+    <message>
+        <source>%1 Hz nominal, %2 Hz measured</source>
+        <translation>公称 %1 Hz、実測 %2 Hz</translation>
+    </message>
+    <message>
+        <source>%1 s (%2 to %3 s)</source>
+        <translation>%1 秒（%2 ～ %3 秒）</translation>
+    </message>
+    <message>
+        <source>invalid</source>
+        <translation>無効</translation>
+    </message>
+    <message>
+        <source>%1 samples in %2 spans%3</source>
+        <translation>%2 区間に %1 サンプル%3</translation>
+    </message>
+    <message>
+        <source>notes</source>
+        <translation>注記</translation>
+    </message>
+    <message>
+        <source>Track, video or timecode-table files.</source>
+        <translation>トラック、動画、またはタイムコード表のファイル。</translation>
+    </message>
+    <message>
+        <source>Print a JSON array, one object per file.</source>
+        <translation>ファイルごとに 1 つのオブジェクトを持つ JSON 配列を出力します。</translation>
+    </message>
+    <message>
+        <source>Read every file as this format instead of detecting it (%1).</source>
+        <translation>すべてのファイルを、形式を判定せずにこの形式として読みます（%1）。</translation>
+    </message>
+    <message>
+        <source>Nominal rate in Hz for files without one (default: the format&apos;s).</source>
+        <translation>レートのないファイルの公称レート（Hz）（既定: 形式の既定値）。</translation>
+    </message>
+    <message>
+        <source>Reports what each file is and holds: detected format, channels, samples, rate (Hz), duration (s),
+invalid samples and their spans (first-last sample index), and what the reader inferred.
+Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be read.</source>
+        <translation>各ファイルが何で何を含むかを報告します: 判定した形式、チャンネル、サンプル、レート（Hz）、長さ（秒）、
+無効なサンプルとその区間（最初と最後のサンプル番号）、リーダーが推定したこと。
+動画: フレーム数、fps、長さ、解像度。読めないファイルが 1 つでもあれば終了コード 2。</translation>
+    </message>
+    <message>
+        <source>no FILE given (see --help)</source>
+        <translation>FILE が指定されていません（--help を参照）</translation>
+    </message>
+    <message>
+        <source>unknown track --format &apos;%1&apos;</source>
+        <translation>不明なトラックの --format &apos;%1&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::lag</name>
+    <message>
+        <source>--channels expects AU:blendShape pairs separated by commas (e.g. AU26_r:jawOpen,AU45_r:eyeBlinkLeft), got &apos;%1&apos;</source>
+        <translation>--channels にはカンマ区切りの AU:ブレンドシェイプ の組（例 AU26_r:jawOpen,AU45_r:eyeBlinkLeft）が必要ですが、&apos;%1&apos; でした</translation>
+    </message>
+    <message>
+        <source>--channels names no pair</source>
+        <translation>--channels に組がありません</translation>
+    </message>
+    <message>
+        <source>unknown --method &apos;%1&apos; (one of: %2)</source>
+        <translation>不明な --method &apos;%1&apos; です（%2 のいずれか）</translation>
+    </message>
+    <message>
+        <source>--min-overlap is a fraction of the shorter track, at most 1</source>
+        <translation>--min-overlap は短い方のトラックに対する割合で、1 以下です</translation>
+    </message>
+    <message>
+        <source>method      %1</source>
+        <translation>method      %1</translation>
+    </message>
+    <message>
+        <source>max_lag     %1 samples at %2 Hz%3</source>
+        <translation>max_lag     %1 サンプル（%2 Hz）%3</translation>
+    </message>
+    <message>
+        <source> (refined %1)</source>
+        <translation>（補正後 %1）</translation>
+    </message>
+    <message>
+        <source>delay_s     %1</source>
+        <translation>delay_s     %1</translation>
+    </message>
+    <message>
+        <source>offset_s    %1  (ARKit track offset on the recording clock)</source>
+        <translation>offset_s    %1  （収録の時計上の ARKit トラックのオフセット）</translation>
+    </message>
+    <message>
+        <source>max_corr    %1</source>
+        <translation>max_corr    %1</translation>
+    </message>
+    <message>
+        <source>confidence  peak NCC %1, peak ratio %2</source>
+        <translation>confidence  NCC のピーク %1、ピーク比 %2</translation>
+    </message>
+    <message>
+        <source>openface    %1 frames, %2 fps  %3</source>
+        <translation>openface    %1 フレーム、%2 fps  %3</translation>
+    </message>
+    <message>
+        <source>arkit       %1 frames, %2 fps  %3%4</source>
+        <translation>arkit       %1 フレーム、%2 fps  %3%4</translation>
+    </message>
+    <message>
+        <source>  (outlier: frame counts differ by more than 60)</source>
+        <translation>  （外れ値: フレーム数の差が 60 を超えます）</translation>
+    </message>
+    <message>
+        <source>--openface-dir and --arkit-dir need --out FILE for the lag table</source>
+        <translation>--openface-dir と --arkit-dir にはラグ表の --out FILE が必要です</translation>
+    </message>
+    <message>
+        <source>unpaired OpenFace file (no ARKit file with its key): %1</source>
+        <translation>対になる ARKit ファイル（同じキー）のない OpenFace ファイル: %1</translation>
+    </message>
+    <message>
+        <source>unpaired ARKit file (no OpenFace file with its key): %1</source>
+        <translation>対になる OpenFace ファイル（同じキー）のない ARKit ファイル: %1</translation>
+    </message>
+    <message>
+        <source>duplicate key, file ignored: %1</source>
+        <translation>キーが重複しているため無視したファイル: %1</translation>
+    </message>
+    <message>
+        <source>%1 .csv files match neither key pattern (first: %2)</source>
+        <translation>%1 個の .csv ファイルがどちらのキーのパターンにも合いません（最初: %2）</translation>
+    </message>
+    <message>
+        <source>no OpenFace/ARKit pair found (shard %1/%2 of %3 pairs)</source>
+        <translation>OpenFace と ARKit の組が見つかりません（%3 組のうちシャード %1/%2）</translation>
+    </message>
+    <message>
+        <source>%1 pairs measured, %2 outliers, %3 failed, %4 unpaired; table: %5</source>
+        <translation>%1 組を測定、外れ値 %2、失敗 %3、対なし %4。表: %5</translation>
+    </message>
+    <message>
+        <source>OpenFace CSV (the reference track).</source>
+        <translation>OpenFace の CSV（基準のトラック）。</translation>
+    </message>
+    <message>
+        <source>ARKit blend-shape file: Live Link Face or plain CSV (the track to shift).</source>
+        <translation>ARKit のブレンドシェイプファイル: Live Link Face またはプレーン CSV（ずらす側のトラック）。</translation>
+    </message>
+    <message>
+        <source>Batch: folder of OpenFace CSVs, searched recursively.</source>
+        <translation>一括: OpenFace CSV のフォルダー。再帰的に探します。</translation>
+    </message>
+    <message>
+        <source>Batch: folder of ARKit CSVs, searched recursively.</source>
+        <translation>一括: ARKit CSV のフォルダー。再帰的に探します。</translation>
+    </message>
+    <message>
+        <source>Batch: the lag table to write (the paper&apos;s columns plus outlier).</source>
+        <translation>一括: 書き出すラグ表（論文の列と外れ値）。</translation>
+    </message>
+    <message>
+        <source>paper (default), ncc or ncc-time; see docs/align.md.</source>
+        <translation>paper（既定）、ncc、ncc-time のいずれか。docs/align.md を参照。</translation>
+    </message>
+    <message>
+        <source>Channel pairs scored together, AU:blendShape[,...] (default AU26_r:jawOpen).</source>
+        <translation>まとめて評価するチャンネルの組、AU:ブレンドシェイプ[,...]（既定 AU26_r:jawOpen）。</translation>
+    </message>
+    <message>
+        <source>Search only lags up to this many seconds either way.</source>
+        <translation>前後それぞれこの秒数までのラグだけを探します。</translation>
+    </message>
+    <message>
+        <source>Shortest overlap a lag may leave, fraction of the shorter track.</source>
+        <translation>ラグが残すべき最短の重なり。短い方のトラックに対する割合。</translation>
+    </message>
+    <message>
+        <source>ncc-time: the common time base (default: the higher frame rate).</source>
+        <translation>ncc-time: 共通の時間軸（既定: 高い方のフレームレート）。</translation>
+    </message>
+    <message>
+        <source>Refine the peak to a fraction of a frame (parabola; on in ncc, ncc-time).</source>
+        <translation>ピークをフレームの端数まで補間します（放物線。ncc、ncc-time では有効）。</translation>
+    </message>
+    <message>
+        <source>Regular expression with named groups participant, volume, script (or key) pairing the files (default: the paper&apos;s naming).</source>
+        <translation>ファイルを対にする、名前付きグループ participant、volume、script（または key）を持つ正規表現（既定: 論文の命名）。</translation>
+    </message>
+    <message>
+        <source>The ARKit side&apos;s pattern when it differs from --key-pattern.</source>
+        <translation>ARKit 側のパターン（--key-pattern と異なる場合）。</translation>
+    </message>
+    <message>
+        <source>Also write the paper&apos;s corrected pairs (ground_truth/ and au/ CSVs; outliers skipped).</source>
+        <translation>論文の補正済みの組も書き出します（ground_truth/ と au/ の CSV。外れ値は除外）。</translation>
+    </message>
+    <message>
+        <source>Batch: add offset_s, peak_ncc and peak_ratio columns.</source>
+        <translation>一括: offset_s、peak_ncc、peak_ratio の列を加えます。</translation>
+    </message>
+    <message>
+        <source>Single pair: print a JSON object.</source>
+        <translation>1 組の場合: JSON オブジェクトを出力します。</translation>
+    </message>
+    <message>
+        <source>Measures the lag between an OpenFace AU track and an ARKit track by cross-correlation (AU26_r/5 against jawOpen by default), as the paper does (--method paper) or with the better methods beside it. One pair: --openface and --arkit. A data set: --openface-dir, --arkit-dir and --out, pairing files by key.</source>
+        <translation>OpenFace の AU トラックと ARKit のトラックのラグを相互相関で測ります（既定では AU26_r/5 と jawOpen）。論文と同じ方法（--method paper）のほか、より良い方法も使えます。1 組: --openface と --arkit。データセット: --openface-dir、--arkit-dir、--out で、キーによりファイルを対にします。</translation>
+    </message>
+    <message>
+        <source>give either --openface and --arkit, or --openface-dir, --arkit-dir and --out</source>
+        <translation>--openface と --arkit、または --openface-dir、--arkit-dir、--out のどちらかを指定してください</translation>
+    </message>
+    <message>
+        <source>--openface and --arkit go together</source>
+        <translation>--openface と --arkit は一緒に指定します</translation>
+    </message>
+    <message>
+        <source>--openface-dir and --arkit-dir go together</source>
+        <translation>--openface-dir と --arkit-dir は一緒に指定します</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::render</name>
+    <message>
+        <source>not built in: this aubs was built without VTK (AUBS_BUILD_GUI=OFF); use a build with the studio to render avatars</source>
+        <translation>組み込まれていません: この aubs は VTK なし（AUBS_BUILD_GUI=OFF）でビルドされました。アバターの描画にはスタジオ付きのビルドを使ってください</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::infer::BatchPrediction</name>
+    <message>
+        <source>lacks some of the model&apos;s inputs (%1)</source>
+        <translation>モデルの入力の一部がありません（%1）</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::infer::Model</name>
     <message>
         <source>the state_dict has no %1 (its keys: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>state_dict に %1 がありません（キー: %2）</translation>
     </message>
     <message>
         <source>%1 has shape %2, expected %3 dimensions</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 の形状は %2 ですが、%3 次元が必要です</translation>
     </message>
     <message>
         <source>%1: only one unidirectional GRU layer (the paper&apos;s models) is supported</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: 対応するのは単方向の GRU 1 層（論文のモデル）だけです</translation>
     </message>
     <message>
         <source>%1 weights do not fit together: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 の重みの形が合いません: %2</translation>
     </message>
     <message>
         <source>the model has %1 outputs; a checkpoint names none, so only the paper&apos;s 52 (or 61 with rotations) are understood: describe other outputs in a .aubsmodel manifest</source>
-        <translation type="unfinished"></translation>
+        <translation>モデルの出力は %1 個です。チェックポイントは出力の名前を持たないため、論文の 52 個（回転付きで 61 個）しか解釈できません: それ以外の出力は .aubsmodel マニフェストで記述してください</translation>
     </message>
     <message>
         <source>manifest: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>マニフェスト: %1</translation>
     </message>
     <message>
         <source>%1 must be an array of names</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 は名前の配列である必要があります</translation>
     </message>
     <message>
         <source>%1 must hold only strings</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 は文字列だけを持つ必要があります</translation>
     </message>
     <message>
         <source>input channel %1 is not an action unit</source>
-        <translation type="unfinished"></translation>
+        <translation>入力チャンネル %1 はアクションユニットではありません</translation>
     </message>
     <message>
         <source>output channel %1 is not an ARKit blend shape or rotation</source>
-        <translation type="unfinished"></translation>
+        <translation>出力チャンネル %1 は ARKit のブレンドシェイプでも回転でもありません</translation>
     </message>
     <message>
         <source>map entry %1 is not among the outputs</source>
-        <translation type="unfinished"></translation>
+        <translation>map の項目 %1 が出力にありません</translation>
     </message>
     <message>
         <source>map entry %1 has no &quot;weights&quot; object</source>
-        <translation type="unfinished"></translation>
+        <translation>map の項目 %1 に &quot;weights&quot; オブジェクトがありません</translation>
     </message>
     <message>
         <source>map entry %1 uses %2, which is not an input</source>
-        <translation type="unfinished"></translation>
+        <translation>map の項目 %1 は入力でない %2 を使っています</translation>
     </message>
     <message>
         <source>map entry %1: the weight of %2 is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>map の項目 %1: %2 の重みが数値ではありません</translation>
+    </message>
+    <message>
+        <source>%1 (%2) from %3</source>
+        <translation>%3 からの %1（%2）</translation>
     </message>
     <message>
         <source>architecture %1 is not one of GRUNetPack, GRUNet, GRUNetNeg, FCNet</source>
-        <translation type="unfinished"></translation>
+        <translation>アーキテクチャ %1 は GRUNetPack、GRUNet、GRUNetNeg、FCNet のいずれでもありません</translation>
     </message>
     <message>
         <source>%1, GRU hidden size %2, read from a PyTorch state_dict</source>
-        <translation type="unfinished"></translation>
+        <translation>%1、GRU の隠れ層のサイズ %2、PyTorch の state_dict から読み込み</translation>
     </message>
     <message>
         <source>%1, read from a PyTorch state_dict</source>
-        <translation type="unfinished"></translation>
+        <translation>%1、PyTorch の state_dict から読み込み</translation>
     </message>
     <message>
         <source>the model takes %1 inputs; a checkpoint names none, so only the paper&apos;s 17 OpenFace intensities are understood: describe other inputs in a .aubsmodel manifest</source>
-        <translation type="unfinished"></translation>
+        <translation>モデルの入力は %1 個です。チェックポイントは入力の名前を持たないため、論文の OpenFace の強度 17 個しか解釈できません: それ以外の入力は .aubsmodel マニフェストで記述してください</translation>
     </message>
     <message>
         <source>JSON error at byte %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>バイト %1 で JSON のエラー: %2</translation>
     </message>
     <message>
         <source>&quot;format&quot; must be &quot;aubsmodel&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;format&quot; は &quot;aubsmodel&quot; である必要があります</translation>
     </message>
     <message>
         <source>only &quot;version&quot;: 1 is understood</source>
-        <translation type="unfinished"></translation>
+        <translation>解釈できるのは &quot;version&quot;: 1 だけです</translation>
     </message>
     <message>
         <source>&quot;architecture&quot; %1 is not one of %2</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;architecture&quot; %1 は %2 のいずれでもありません</translation>
     </message>
     <message>
         <source>input.preprocessing %1 is not &quot;moving_average&quot; or &quot;none&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>input.preprocessing %1 は &quot;moving_average&quot; でも &quot;none&quot; でもありません</translation>
     </message>
     <message>
         <source>input.window must be at least 1</source>
-        <translation type="unfinished"></translation>
+        <translation>input.window は 1 以上である必要があります</translation>
     </message>
     <message>
         <source>output.clamp supports only [0, 1]</source>
-        <translation type="unfinished"></translation>
+        <translation>output.clamp は [0, 1] にしか対応していません</translation>
     </message>
     <message>
         <source>&quot;weights&quot; must name the .pth checkpoint</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;weights&quot; には .pth チェックポイントを指定する必要があります</translation>
     </message>
     <message>
         <source>output.clamp is only for LinearMap models (the paper&apos;s networks are not clamped)</source>
-        <translation type="unfinished"></translation>
+        <translation>output.clamp は LinearMap のモデル専用です（論文のネットワークはクランプしません）</translation>
     </message>
     <message>
         <source>input.channels names %1 channels, the network takes %2</source>
-        <translation type="unfinished"></translation>
+        <translation>input.channels は %1 チャンネルを挙げていますが、ネットワークの入力は %2 です</translation>
     </message>
     <message>
         <source>output.channels names %1 channels, the network gives %2</source>
-        <translation type="unfinished"></translation>
+        <translation>output.channels は %1 チャンネルを挙げていますが、ネットワークの出力は %2 です</translation>
     </message>
     <message>
         <source>cannot open: %1</source>
-        <translation type="unfinished">開けません: %1</translation>
+        <translation>開けません: %1</translation>
     </message>
     <message>
         <source>a manifest of %1 bytes is too large</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 バイトのマニフェストは大きすぎます</translation>
     </message>
+</context>
+<context>
+    <name>aubs::infer::Prediction</name>
     <message>
         <source>(AU track)</source>
-        <translation type="unfinished"></translation>
+        <translation>（AU トラック）</translation>
     </message>
     <message>
         <source>raw intensities</source>
-        <translation type="unfinished"></translation>
+        <translation>生の強度</translation>
     </message>
     <message>
         <source>%1-frame trailing moving average with mean fill</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 フレームの後方移動平均（平均値で補完）</translation>
     </message>
     <message>
         <source>predicted by %1 from %2; input: %3 AU intensities x %4, %5</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 から %1 で予測。入力: AU 強度 %3 個 x %4、%5</translation>
     </message>
     <message>
         <source>the model needs channel %1, which the track lacks</source>
-        <translation type="unfinished"></translation>
+        <translation>モデルにはチャンネル %1 が必要ですが、トラックにありません</translation>
     </message>
     <message>
         <source>%1 is missing at frame %2 (time %3 s): the model needs every value</source>
-        <translation type="unfinished"></translation>
+        <translation>フレーム %2（時刻 %3 秒）で %1 が欠けています: モデルにはすべての値が必要です</translation>
     </message>
     <message>
         <source>%1 frames are fewer than the %2-frame moving average needs (use raw input)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 holds a %2, not a state_dict (a dict of tensors)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: a state_dict key is a %2, not a string</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: %2 is a %3, not a tensor</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>zip archive without &lt;archive&gt;/data.pkl: not a PyTorch checkpoint</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1 has dtype %2; float32 or float64 expected</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1: storage entry %2 is missing</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1: storage of %2 elements exceeds the 1 GiB limit</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1: storage entry %2 has %3 bytes, the pickle says %4 elements (%5 bytes)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1 has a negative dimension %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1 of shape %2 is too large</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1 of shape %2 has strides %3: only contiguous tensors are read</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1 of shape %2 at offset %3 reaches outside its storage of %4 elements</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 says %2; only little-endian checkpoints are read</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tensor %1: storage %2 is described with two different sizes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>lacks some of the model&apos;s inputs (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 フレームは %2 フレームの移動平均に足りません（生の入力を使ってください）</translation>
     </message>
 </context>
 <context>
-    <name>aubs::infer::Machine</name>
+    <name>aubs::infer::StateDictPickle</name>
     <message>
         <source>%1, byte %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1、バイト %2: %3</translation>
     </message>
     <message>
         <source>the pickle ends inside an opcode&apos;s argument</source>
-        <translation type="unfinished"></translation>
+        <translation>pickle がオペコードの引数の途中で終わっています</translation>
     </message>
     <message>
         <source>a GLOBAL name is not terminated</source>
-        <translation type="unfinished"></translation>
+        <translation>GLOBAL の名前が終端していません</translation>
     </message>
     <message>
         <source>the pickle&apos;s stack grows beyond %1 values</source>
-        <translation type="unfinished"></translation>
+        <translation>pickle のスタックが %1 個の値を超えて伸びています</translation>
     </message>
     <message>
         <source>stack underflow</source>
-        <translation type="unfinished"></translation>
+        <translation>スタックのアンダーフロー</translation>
     </message>
     <message>
         <source>no MARK before this opcode</source>
-        <translation type="unfinished"></translation>
+        <translation>このオペコードの前に MARK がありません</translation>
     </message>
     <message>
         <source>SETITEM(S) on a %1, not a dict</source>
-        <translation type="unfinished"></translation>
+        <translation>dict ではなく %1 に対する SETITEM(S)</translation>
     </message>
     <message>
         <source>SETITEMS with an odd number of values</source>
-        <translation type="unfinished"></translation>
+        <translation>値の数が奇数の SETITEMS</translation>
     </message>
     <message>
         <source>APPEND(S) on a %1, not a list</source>
-        <translation type="unfinished"></translation>
+        <translation>list ではなく %1 に対する APPEND(S)</translation>
     </message>
     <message>
         <source>forbidden global %1: a state_dict needs only OrderedDict, tensor rebuilding and storage types; the checkpoint is not loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>禁止されたグローバル %1: state_dict に必要なのは OrderedDict、テンソルの再構築、ストレージ型だけです。チェックポイントは読み込みません</translation>
     </message>
     <message>
         <source>tensor %1 is a %2, expected a tuple of ints</source>
-        <translation type="unfinished"></translation>
+        <translation>テンソル %1 は %2 で、整数のタプルが必要です</translation>
     </message>
     <message>
         <source>tensor %1 holds a %2, expected ints</source>
-        <translation type="unfinished"></translation>
+        <translation>テンソル %1 は %2 を持っていますが、整数が必要です</translation>
     </message>
     <message>
         <source>persistent id is not (&apos;storage&apos;, torch.&lt;Type&gt;Storage, key, location, numel)</source>
-        <translation type="unfinished"></translation>
+        <translation>永続 ID が (&apos;storage&apos;, torch.&lt;Type&gt;Storage, key, location, numel) ではありません</translation>
     </message>
     <message>
         <source>storage %1 has a negative size</source>
-        <translation type="unfinished"></translation>
+        <translation>ストレージ %1 のサイズが負です</translation>
     </message>
     <message>
         <source>REDUCE on a %1: only allow-listed globals can be called</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 に対する REDUCE: 呼び出せるのは許可リストのグローバルだけです</translation>
     </message>
     <message>
         <source>REDUCE arguments are a %1, not a tuple</source>
-        <translation type="unfinished"></translation>
+        <translation>REDUCE の引数がタプルではなく %1 です</translation>
     </message>
     <message>
         <source>OrderedDict called with arguments</source>
-        <translation type="unfinished"></translation>
+        <translation>OrderedDict が引数付きで呼ばれました</translation>
     </message>
     <message>
         <source>_rebuild_tensor_v2 arguments are not (storage, offset, size, stride, requires_grad, hooks)</source>
-        <translation type="unfinished"></translation>
+        <translation>_rebuild_tensor_v2 の引数が (storage, offset, size, stride, requires_grad, hooks) ではありません</translation>
     </message>
     <message>
         <source>tensor size and stride have different lengths</source>
-        <translation type="unfinished"></translation>
+        <translation>テンソルの size と stride の長さが異なります</translation>
     </message>
     <message>
         <source>_rebuild_parameter arguments are not (tensor, requires_grad, hooks)</source>
-        <translation type="unfinished"></translation>
+        <translation>_rebuild_parameter の引数が (tensor, requires_grad, hooks) ではありません</translation>
     </message>
     <message>
         <source>%1 cannot be called</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 は呼び出せません</translation>
     </message>
     <message>
         <source>pickle protocol %1 is not supported (2 to 5 are)</source>
-        <translation type="unfinished"></translation>
+        <translation>pickle プロトコル %1 には対応していません（対応は 2～5）</translation>
     </message>
     <message>
         <source>an integer of %1 bytes is too large</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 バイトの整数は大きすぎます</translation>
     </message>
     <message>
         <source>memo entry %1 was never stored</source>
-        <translation type="unfinished"></translation>
+        <translation>メモの項目 %1 は一度も格納されていません</translation>
     </message>
     <message>
         <source>STACK_GLOBAL needs two strings</source>
-        <translation type="unfinished"></translation>
+        <translation>STACK_GLOBAL には 2 つの文字列が必要です</translation>
     </message>
     <message>
         <source>BUILD of a %1 with a %2 state: only a dict&apos;s metadata may be set</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 の状態による %1 の BUILD: 設定できるのは dict のメタデータだけです</translation>
     </message>
     <message>
         <source>pickle opcode 0x%1%2 is not allowed in a state_dict</source>
-        <translation type="unfinished"></translation>
+        <translation>pickle のオペコード 0x%1%2 は state_dict では許されません</translation>
     </message>
     <message>
         <source>the pickle has no STOP opcode</source>
-        <translation type="unfinished"></translation>
+        <translation>pickle に STOP オペコードがありません</translation>
+    </message>
+    <message>
+        <source>%1 holds a %2, not a state_dict (a dict of tensors)</source>
+        <translation>%1 は state_dict（テンソルの dict）ではなく %2 を持っています</translation>
+    </message>
+    <message>
+        <source>%1: a state_dict key is a %2, not a string</source>
+        <translation>%1: state_dict のキーが文字列ではなく %2 です</translation>
+    </message>
+    <message>
+        <source>%1: %2 is a %3, not a tensor</source>
+        <translation>%1: %2 はテンソルではなく %3 です</translation>
     </message>
 </context>
 <context>
-    <name>aubs::infer::ModelInfo</name>
+    <name>aubs::infer::TorchCheckpoint</name>
     <message>
-        <source>%1 (%2) from %3</source>
-        <translation type="unfinished"></translation>
+        <source>zip archive without &lt;archive&gt;/data.pkl: not a PyTorch checkpoint</source>
+        <translation>&lt;archive&gt;/data.pkl のない zip アーカイブ: PyTorch のチェックポイントではありません</translation>
+    </message>
+    <message>
+        <source>tensor %1 has dtype %2; float32 or float64 expected</source>
+        <translation>テンソル %1 の dtype は %2 です。float32 か float64 が必要です</translation>
+    </message>
+    <message>
+        <source>tensor %1: storage entry %2 is missing</source>
+        <translation>テンソル %1: ストレージの項目 %2 がありません</translation>
+    </message>
+    <message>
+        <source>tensor %1: storage of %2 elements exceeds the 1 GiB limit</source>
+        <translation>テンソル %1: %2 要素のストレージが 1 GiB の上限を超えています</translation>
+    </message>
+    <message>
+        <source>tensor %1: storage entry %2 has %3 bytes, the pickle says %4 elements (%5 bytes)</source>
+        <translation>テンソル %1: ストレージの項目 %2 は %3 バイトですが、pickle では %4 要素（%5 バイト）です</translation>
+    </message>
+    <message>
+        <source>tensor %1 has a negative dimension %2</source>
+        <translation>テンソル %1 に負の次元 %2 があります</translation>
+    </message>
+    <message>
+        <source>tensor %1 of shape %2 is too large</source>
+        <translation>形状 %2 のテンソル %1 は大きすぎます</translation>
+    </message>
+    <message>
+        <source>tensor %1 of shape %2 has strides %3: only contiguous tensors are read</source>
+        <translation>形状 %2 のテンソル %1 のストライドは %3 です: 読めるのは連続したテンソルだけです</translation>
+    </message>
+    <message>
+        <source>tensor %1 of shape %2 at offset %3 reaches outside its storage of %4 elements</source>
+        <translation>オフセット %3 にある形状 %2 のテンソル %1 が、%4 要素のストレージの外に達しています</translation>
+    </message>
+    <message>
+        <source>%1 says %2; only little-endian checkpoints are read</source>
+        <translation>%1 は %2 です。読めるのはリトルエンディアンのチェックポイントだけです</translation>
+    </message>
+    <message>
+        <source>tensor %1: storage %2 is described with two different sizes</source>
+        <translation>テンソル %1: ストレージ %2 が 2 つの異なるサイズで記述されています</translation>
     </message>
 </context>
 <context>
     <name>aubs::infer::ZipArchive</name>
     <message>
         <source>file not found</source>
-        <translation type="unfinished">ファイルが見つかりません</translation>
+        <translation>ファイルが見つかりません</translation>
     </message>
     <message>
         <source>not a zip archive (PyTorch checkpoints written by torch.save since PyTorch 1.6 are zip files; the older format is not read)</source>
-        <translation type="unfinished"></translation>
+        <translation>zip アーカイブではありません（PyTorch 1.6 以降の torch.save が書くチェックポイントは zip ファイルです。古い形式は読めません）</translation>
     </message>
     <message>
         <source>unreadable zip directory entry</source>
-        <translation type="unfinished"></translation>
+        <translation>読めない zip のディレクトリ項目</translation>
     </message>
     <message>
         <source>zip entry %1 is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>zip の項目 %1 がありません</translation>
     </message>
     <message>
         <source>zip entry %1 declares %2 bytes, more than the %3 allowed</source>
-        <translation type="unfinished"></translation>
+        <translation>zip の項目 %1 は %2 バイトと宣言しており、許される %3 バイトを超えています</translation>
     </message>
     <message>
         <source>zip entry %1 cannot be opened</source>
-        <translation type="unfinished"></translation>
+        <translation>zip の項目 %1 を開けません</translation>
     </message>
     <message>
         <source>zip entry %1 is truncated or larger than its declared %2 bytes</source>
-        <translation type="unfinished"></translation>
+        <translation>zip の項目 %1 が途中で切れているか、宣言した %2 バイトより大きくなっています</translation>
     </message>
     <message>
         <source>zip entry %1 fails its CRC check</source>
-        <translation type="unfinished"></translation>
+        <translation>zip の項目 %1 が CRC 検査に失敗しました</translation>
     </message>
 </context>
 <context>
     <name>aubs::metrics</name>
     <message>
         <source>not an `aubs metrics --json` output (expected &quot;tool&quot;: &quot;aubs metrics&quot; and a &quot;recordings&quot; array)</source>
-        <translation type="unfinished"></translation>
+        <translation>`aubs metrics --json` の出力ではありません（&quot;tool&quot;: &quot;aubs metrics&quot; と &quot;recordings&quot; 配列が必要です）</translation>
     </message>
     <message>
         <source>recordings[%1] has no &quot;key&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>recordings[%1] に &quot;key&quot; がありません</translation>
     </message>
     <message>
         <source>empty file; expected the CSV header of `aubs metrics --out FILE.csv`</source>
-        <translation type="unfinished"></translation>
+        <translation>空のファイルです。`aubs metrics --out FILE.csv` の CSV ヘッダーが必要です</translation>
     </message>
     <message>
         <source>missing column &apos;%1&apos; (expected the header of `aubs metrics --out FILE.csv`)</source>
-        <translation type="unfinished"></translation>
+        <translation>列 &apos;%1&apos; がありません（`aubs metrics --out FILE.csv` のヘッダーが必要です）</translation>
     </message>
     <message>
         <source>%1 fields, expected %2</source>
-        <translation type="unfinished"></translation>
+        <translation>フィールドが %1 個です。%2 個必要です</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a whole number (column %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; は整数ではありません（%2 列目）</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a number (column %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; は数値ではありません（%2 列目）</translation>
     </message>
     <message>
         <source>cannot write: %1</source>
-        <translation type="unfinished">書き込めません: %1</translation>
+        <translation>書き込めません: %1</translation>
     </message>
     <message>
         <source>prediction</source>
-        <translation type="unfinished"></translation>
+        <translation>予測</translation>
     </message>
     <message>
         <source>frames</source>
-        <translation type="unfinished"></translation>
+        <translation>フレーム</translation>
     </message>
     <message>
         <source>key</source>
-        <translation type="unfinished"></translation>
+        <translation>キー</translation>
     </message>
     <message>
         <source>mean (%1 recordings)</source>
-        <translation type="unfinished"></translation>
+        <translation>平均（%1 収録）</translation>
     </message>
     <message>
         <source>cannot open: %1</source>
-        <translation type="unfinished">開けません: %1</translation>
+        <translation>開けません: %1</translation>
     </message>
     <message>
         <source>invalid JSON at byte %1: %2</source>
-        <translation type="unfinished">%1 バイト目の JSON が不正です: %2</translation>
+        <translation>%1 バイト目の JSON が不正です: %2</translation>
     </message>
     <message>
         <source>was computed with other settings than %1; shards must share every option</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 とは異なる設定で計算されています。シャードはすべてのオプションを共有する必要があります</translation>
     </message>
     <message>
         <source>recording %1 (%2) is also in another input; were the same shard&apos;s outputs given twice?</source>
-        <translation type="unfinished"></translation>
+        <translation>収録 %1（%2）は別の入力にもあります。同じシャードの出力を 2 回指定しませんでしたか?</translation>
     </message>
     <message>
         <source>no such file or folder</source>
-        <translation type="unfinished"></translation>
+        <translation>そのようなファイルやフォルダーはありません</translation>
     </message>
     <message>
         <source>not an `aubs compare-video --out FILE.json` output (expected &quot;tool&quot;: &quot;aubs compare-video&quot; and &quot;frames&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>`aubs compare-video --out FILE.json` の出力ではありません（&quot;tool&quot;: &quot;aubs compare-video&quot; と &quot;frames&quot; が必要です）</translation>
     </message>
     <message>
         <source>frame %1 is %2x%3 but %4&apos;s is %5x%6; render both at one size</source>
-        <translation type="unfinished"></translation>
+        <translation>フレーム %1 は %2x%3 ですが、%4 のものは %5x%6 です。両方を同じサイズで描画してください</translation>
     </message>
     <message>
         <source>cannot be written as an MPEG-4 video</source>
-        <translation type="unfinished"></translation>
+        <translation>MPEG-4 の動画として書き出せません</translation>
     </message>
     <message>
         <source>label (recordings)</source>
-        <translation type="unfinished"></translation>
+        <translation>ラベル（収録）</translation>
+    </message>
+    <message>
+        <source>no such file</source>
+        <translation>そのようなファイルはありません</translation>
+    </message>
+    <message>
+        <source>cannot be opened as a video</source>
+        <translation>動画として開けません</translation>
     </message>
 </context>
 <context>
@@ -2638,11 +3318,11 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Recordings</source>
-        <translation type="unfinished">収録</translation>
+        <translation>収録</translation>
     </message>
     <message>
         <source>Frames</source>
-        <translation type="unfinished">フレーム</translation>
+        <translation>フレーム</translation>
     </message>
     <message>
         <source>paper (per recording)</source>
@@ -2718,7 +3398,7 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Blend shape</source>
-        <translation type="unfinished">ブレンドシェイプ</translation>
+        <translation>ブレンドシェイプ</translation>
     </message>
     <message>
         <source>Region</source>
@@ -2726,27 +3406,27 @@ Predictions: %2</source>
     </message>
     <message>
         <source>RMSE</source>
-        <translation type="unfinished">RMSE</translation>
+        <translation>RMSE</translation>
     </message>
     <message>
         <source>MAE</source>
-        <translation type="unfinished">MAE</translation>
+        <translation>MAE</translation>
     </message>
     <message>
         <source>R²</source>
-        <translation type="unfinished">R²</translation>
+        <translation>R²</translation>
     </message>
     <message>
         <source>Pearson r</source>
-        <translation type="unfinished">ピアソン r</translation>
+        <translation>ピアソン r</translation>
     </message>
     <message>
         <source>Precision</source>
-        <translation type="unfinished">適合率</translation>
+        <translation>適合率</translation>
     </message>
     <message>
         <source>Recall</source>
-        <translation type="unfinished">再現率</translation>
+        <translation>再現率</translation>
     </message>
     <message>
         <source>Means over recordings of the per-shape scores; – where undefined (a shape that never moves or never activates).</source>
@@ -2786,7 +3466,7 @@ Predictions: %2</source>
     </message>
     <message>
         <source>ground truth</source>
-        <translation type="unfinished">正解データ</translation>
+        <translation>正解データ</translation>
     </message>
     <message>
         <source>Shapes shown: %1 (%2).</source>
@@ -2914,11 +3594,11 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Problem</source>
-        <translation type="unfinished">問題</translation>
+        <translation>問題</translation>
     </message>
     <message>
         <source>File</source>
-        <translation type="unfinished">ファイル</translation>
+        <translation>ファイル</translation>
     </message>
     <message>
         <source>ground truth without prediction</source>
@@ -2970,7 +3650,7 @@ Predictions: %2</source>
     </message>
     <message>
         <source>cannot write: %1</source>
-        <translation type="unfinished">書き込めません: %1</translation>
+        <translation>書き込めません: %1</translation>
     </message>
     <message>
         <source>%1 recordings, prediction sets %2, %3 mode · aubs %4 · %5</source>
@@ -3544,17 +4224,6 @@ Predictions: %2</source>
     <message>
         <source>The annotation selection (%1) leaves no time to score.</source>
         <translation>選択したアノテーション（%1）では評価できる時間が残りません。</translation>
-    </message>
-</context>
-<context>
-    <name>cv</name>
-    <message>
-        <source>no such file</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>cannot be opened as a video</source>
-        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>

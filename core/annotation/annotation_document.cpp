@@ -7,14 +7,14 @@ namespace aubs::annotation {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::annotation::AnnotationDocument", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::annotation::AnnotationDocument)
+};
 
 QString noTier(const QString &name)
 {
-    return tr("There is no tier named '%1'.").arg(name);
+    return Text::tr("There is no tier named '%1'.").arg(name);
 }
 
 }  // namespace
@@ -24,22 +24,22 @@ AnnotationDocument::AnnotationDocument(QObject *parent) : QObject(parent) {}
 QString AnnotationDocument::validate(const Tier &tier, const Annotation &a) const
 {
     if (!std::isfinite(a.start) || !std::isfinite(a.end))
-        return tr("Annotation times must be finite numbers.");
+        return Text::tr("Annotation times must be finite numbers.");
     if (a.end < a.start)
-        return tr("An annotation cannot end (%1 s) before it starts (%2 s).").arg(a.end).arg(a.start);
+        return Text::tr("An annotation cannot end (%1 s) before it starts (%2 s).").arg(a.end).arg(a.start);
     if (tier.kind == TierKind::Point && a.end != a.start)
-        return tr("Tier '%1' holds points: start and end must be equal.").arg(tier.name);
+        return Text::tr("Tier '%1' holds points: start and end must be equal.").arg(tier.name);
     if (tier.kind != TierKind::Point && a.end == a.start)
-        return tr("Tier '%1' holds intervals: an annotation needs a duration.").arg(tier.name);
+        return Text::tr("Tier '%1' holds intervals: an annotation needs a duration.").arg(tier.name);
     if (a.apex && (tier.kind != TierKind::Facs || *a.apex < a.start || *a.apex > a.end))
-        return tr("An apex must lie between onset and offset of a FACS event.");
+        return Text::tr("An apex must lie between onset and offset of a FACS event.");
     if (!a.intensity.isNull() &&
         (tier.kind != TierKind::Facs || a.intensity < QLatin1Char('A') || a.intensity > QLatin1Char('E')))
-        return tr("Intensity is one of FACS's letters A-E, on FACS tiers only.");
+        return Text::tr("Intensity is one of FACS's letters A-E, on FACS tiers only.");
     if (a.value && !std::isfinite(*a.value))
-        return tr("An annotation's value must be a finite number.");
+        return Text::tr("An annotation's value must be a finite number.");
     if (const ControlledVocabulary *cv = m_set.vocabularyOf(tier); cv && !cv->entryByLabel(a.label))
-        return tr("'%1' is not in the vocabulary '%2' of tier '%3'.").arg(a.label, cv->id, tier.name);
+        return Text::tr("'%1' is not in the vocabulary '%2' of tier '%3'.").arg(a.label, cv->id, tier.name);
     return {};
 }
 
@@ -59,11 +59,11 @@ void AnnotationDocument::removeRaw(const QString &tier, AnnotationId id)
 EditResult AnnotationDocument::addTier(Tier tier, int index)
 {
     if (tier.name.trimmed().isEmpty())
-        return EditResult::failed(tr("A tier needs a name."));
+        return EditResult::failed(Text::tr("A tier needs a name."));
     if (m_set.tier(tier.name))
-        return EditResult::failed(tr("A tier named '%1' exists already.").arg(tier.name));
+        return EditResult::failed(Text::tr("A tier named '%1' exists already.").arg(tier.name));
     if (!tier.vocabulary.isEmpty() && !m_set.vocabulary(tier.vocabulary))
-        return EditResult::failed(tr("There is no vocabulary '%1'.").arg(tier.vocabulary));
+        return EditResult::failed(Text::tr("There is no vocabulary '%1'.").arg(tier.vocabulary));
     for (const Annotation &a : tier.annotations())
         if (const QString why = validate(tier, a); !why.isEmpty())
             return EditResult::failed(why);
@@ -76,7 +76,7 @@ EditResult AnnotationDocument::addTier(Tier tier, int index)
     tier.assign(std::move(list));
     const QString name = tier.name;
     Edit e;
-    e.text = tr("Add tier %1").arg(name);
+    e.text = Text::tr("Add tier %1").arg(name);
     e.redo = [this, tier, index] {
         m_set.tiers.insert(index, tier);
         emit tiersChanged();
@@ -96,10 +96,10 @@ EditResult AnnotationDocument::removeTier(const QString &name)
         return EditResult::failed(noTier(name));
     for (const Tier &t : m_set.tiers)
         if (t.parent == name)
-            return EditResult::failed(tr("Tier '%1' depends on '%2': remove it first.").arg(t.name, name));
+            return EditResult::failed(Text::tr("Tier '%1' depends on '%2': remove it first.").arg(t.name, name));
     const Tier saved = m_set.tiers[index];
     Edit e;
-    e.text = tr("Remove tier %1").arg(name);
+    e.text = Text::tr("Remove tier %1").arg(name);
     e.redo = [this, index] {
         m_set.tiers.removeAt(index);
         emit tiersChanged();
@@ -117,9 +117,9 @@ EditResult AnnotationDocument::renameTier(const QString &name, const QString &ne
     if (!m_set.tier(name))
         return EditResult::failed(noTier(name));
     if (newName.trimmed().isEmpty())
-        return EditResult::failed(tr("A tier needs a name."));
+        return EditResult::failed(Text::tr("A tier needs a name."));
     if (m_set.tier(newName))
-        return EditResult::failed(tr("A tier named '%1' exists already.").arg(newName));
+        return EditResult::failed(Text::tr("A tier named '%1' exists already.").arg(newName));
     // Dependent tiers follow their parent's name.
     auto rename = [this](const QString &from, const QString &to) {
         m_set.tier(from)->name = to;
@@ -129,7 +129,7 @@ EditResult AnnotationDocument::renameTier(const QString &name, const QString &ne
         emit tiersChanged();
     };
     Edit e;
-    e.text = tr("Rename tier %1 to %2").arg(name, newName);
+    e.text = Text::tr("Rename tier %1 to %2").arg(name, newName);
     e.redo = [rename, name, newName] { rename(name, newName); };
     e.undo = [rename, name, newName] { rename(newName, name); };
     e.redo();
@@ -144,11 +144,11 @@ EditResult AnnotationDocument::setTierVocabulary(const QString &tierName, const 
     if (!vocabularyId.isEmpty()) {
         const ControlledVocabulary *cv = m_set.vocabulary(vocabularyId);
         if (!cv)
-            return EditResult::failed(tr("There is no vocabulary '%1'.").arg(vocabularyId));
+            return EditResult::failed(Text::tr("There is no vocabulary '%1'.").arg(vocabularyId));
         for (const QString &label : t->labels())
             if (!cv->entryByLabel(label))
                 return EditResult::failed(
-                    tr("Tier '%1' uses '%2', which vocabulary '%3' lacks.").arg(tierName, label, vocabularyId));
+                    Text::tr("Tier '%1' uses '%2', which vocabulary '%3' lacks.").arg(tierName, label, vocabularyId));
     }
     const QString before = t->vocabulary;
     auto apply = [this, tierName](const QString &id) {
@@ -156,7 +156,7 @@ EditResult AnnotationDocument::setTierVocabulary(const QString &tierName, const 
         emit tierChanged(tierName);
     };
     Edit e;
-    e.text = tr("Set vocabulary of %1").arg(tierName);
+    e.text = Text::tr("Set vocabulary of %1").arg(tierName);
     e.redo = [apply, vocabularyId] { apply(vocabularyId); };
     e.undo = [apply, before] { apply(before); };
     e.redo();
@@ -166,7 +166,7 @@ EditResult AnnotationDocument::setTierVocabulary(const QString &tierName, const 
 EditResult AnnotationDocument::setVocabulary(ControlledVocabulary cv)
 {
     if (cv.id.trimmed().isEmpty())
-        return EditResult::failed(tr("A vocabulary needs an id."));
+        return EditResult::failed(Text::tr("A vocabulary needs an id."));
     int index = -1;
     for (int i = 0; i < m_set.vocabularies.size(); ++i)
         if (m_set.vocabularies[i].id == cv.id)
@@ -178,14 +178,14 @@ EditResult AnnotationDocument::setVocabulary(ControlledVocabulary cv)
             for (const QString &label : t.labels())
                 if (!cv.entryByLabel(label))
                     return EditResult::failed(
-                        tr("Tier '%1' uses '%2': the vocabulary must keep it.").arg(t.name, label));
+                        Text::tr("Tier '%1' uses '%2': the vocabulary must keep it.").arg(t.name, label));
         }
     }
     const std::optional<ControlledVocabulary> before =
         index >= 0 ? std::optional(m_set.vocabularies[index]) : std::nullopt;
     const int at = index >= 0 ? index : int(m_set.vocabularies.size());
     Edit e;
-    e.text = tr("Edit vocabulary %1").arg(cv.id);
+    e.text = Text::tr("Edit vocabulary %1").arg(cv.id);
     e.redo = [this, cv, at, before] {
         if (before)
             m_set.vocabularies[at] = cv;
@@ -215,7 +215,7 @@ EditResult AnnotationDocument::addAnnotation(const QString &tierName, Annotation
     if (id)
         *id = a.id;
     Edit e;
-    e.text = tr("Add annotation %1").arg(a.label);
+    e.text = Text::tr("Add annotation %1").arg(a.label);
     e.redo = [this, tierName, a] { insertRaw(tierName, a); };
     e.undo = [this, tierName, id = a.id] { removeRaw(tierName, id); };
     e.redo();
@@ -229,9 +229,9 @@ EditResult AnnotationDocument::removeAnnotation(const QString &tierName, Annotat
         return EditResult::failed(noTier(tierName));
     const Annotation *a = t->find(id);
     if (!a)
-        return EditResult::failed(tr("Tier '%1' has no annotation %2.").arg(tierName).arg(id));
+        return EditResult::failed(Text::tr("Tier '%1' has no annotation %2.").arg(tierName).arg(id));
     Edit e;
-    e.text = tr("Remove annotation %1").arg(a->label);
+    e.text = Text::tr("Remove annotation %1").arg(a->label);
     e.redo = [this, tierName, id] { removeRaw(tierName, id); };
     e.undo = [this, tierName, saved = *a] { insertRaw(tierName, saved); };
     e.redo();
@@ -245,7 +245,7 @@ EditResult AnnotationDocument::updateAnnotation(const QString &tierName, Annotat
         return EditResult::failed(noTier(tierName));
     const Annotation *old = t->find(id);
     if (!old)
-        return EditResult::failed(tr("Tier '%1' has no annotation %2.").arg(tierName).arg(id));
+        return EditResult::failed(Text::tr("Tier '%1' has no annotation %2.").arg(tierName).arg(id));
     if (const QString why = validate(*t, a); !why.isEmpty())
         return EditResult::failed(why);
     a.id = id;
@@ -258,7 +258,7 @@ EditResult AnnotationDocument::updateAnnotation(const QString &tierName, Annotat
         emit tierChanged(tierName);
     };
     Edit e;
-    e.text = tr("Edit annotation %1").arg(a.label);
+    e.text = Text::tr("Edit annotation %1").arg(a.label);
     e.redo = [replace, a] { replace(a); };
     e.undo = [replace, before] { replace(before); };
     e.redo();
@@ -270,9 +270,9 @@ EditResult AnnotationDocument::replaceAll(AnnotationSet set)
     QStringList names;
     for (const Tier &t : set.tiers) {
         if (t.name.trimmed().isEmpty() || names.contains(t.name))
-            return EditResult::failed(tr("Tier names must be unique and not empty ('%1').").arg(t.name));
+            return EditResult::failed(Text::tr("Tier names must be unique and not empty ('%1').").arg(t.name));
         if (!t.vocabulary.isEmpty() && !set.vocabulary(t.vocabulary))
-            return EditResult::failed(tr("Tier '%1' refers to a missing vocabulary '%2'.").arg(t.name, t.vocabulary));
+            return EditResult::failed(Text::tr("Tier '%1' refers to a missing vocabulary '%2'.").arg(t.name, t.vocabulary));
         names.append(t.name);
     }
     // Renumber into this document's id space so ids never collide with ones handed out before.
@@ -302,7 +302,7 @@ EditResult AnnotationDocument::replaceAll(AnnotationSet set)
     before.media = m_set.media;
     before.eaf = m_set.eaf;
     Edit e;
-    e.text = tr("Replace annotations");
+    e.text = Text::tr("Replace annotations");
     e.redo = [apply, fresh] { apply(fresh); };
     e.undo = [apply, before] { apply(before); };
     e.redo();

@@ -18,10 +18,10 @@ namespace aubs::annotation {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::annotation::Eaf", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::annotation::Eaf)
+};
 
 struct RawAnnotation {
     QString id;
@@ -53,9 +53,9 @@ public:
     AnnotationSet parse()
     {
         if (!m_reader.readNextStartElement())
-            fail(m_reader.hasError() ? m_reader.errorString() : tr("expected an XML document"));
+            fail(m_reader.hasError() ? m_reader.errorString() : Text::tr("expected an XML document"));
         if (m_reader.name() != QLatin1String("ANNOTATION_DOCUMENT"))
-            fail(tr("expected ANNOTATION_DOCUMENT as the root element, found %1").arg(m_reader.name()));
+            fail(Text::tr("expected ANNOTATION_DOCUMENT as the root element, found %1").arg(m_reader.name()));
         m_set.eaf.author = attr("AUTHOR");
         m_set.eaf.date = attr("DATE");
         while (m_reader.readNextStartElement()) {
@@ -104,7 +104,7 @@ private:
     QString required(const char *name)
     {
         if (!hasAttr(name))
-            fail(tr("%1 needs the attribute %2").arg(m_reader.name(), QLatin1String(name)));
+            fail(Text::tr("%1 needs the attribute %2").arg(m_reader.name(), QLatin1String(name)));
         return attr(name);
     }
 
@@ -137,7 +137,7 @@ private:
                                           QStringLiteral("EXTERNAL_REF")};
         const QString name = m_reader.name().toString();
         if (!known.contains(name))
-            note(tr("Element %1 is not part of EAF 3.0; it was kept as it is.").arg(name));
+            note(Text::tr("Element %1 is not part of EAF 3.0; it was kept as it is.").arg(name));
         m_set.eaf.fragments[name].append(captureElement());
     }
 
@@ -151,9 +151,9 @@ private:
         else if (units == QLatin1String("NTSC-frames"))
             m_unit = 1001.0 / 30000.0;
         else
-            fail(tr("TIME_UNITS must be milliseconds, PAL-frames or NTSC-frames, not '%1'").arg(units));
+            fail(Text::tr("TIME_UNITS must be milliseconds, PAL-frames or NTSC-frames, not '%1'").arg(units));
         if (m_unit != 0.001)
-            note(tr("Times were given in %1; the studio writes milliseconds.").arg(units));
+            note(Text::tr("Times were given in %1; the studio writes milliseconds.").arg(units));
         while (m_reader.readNextStartElement()) {
             const auto name = m_reader.name();
             if (name == QLatin1String("MEDIA_DESCRIPTOR")) {
@@ -181,7 +181,7 @@ private:
         bool ok = false;
         const qint64 v = text.trimmed().toLongLong(&ok);
         if (!ok)
-            fail(tr("%1 must be a whole number, not '%2'").arg(QLatin1String(what), text));
+            fail(Text::tr("%1 must be a whole number, not '%2'").arg(QLatin1String(what), text));
         return v;
     }
 
@@ -189,11 +189,11 @@ private:
     {
         while (m_reader.readNextStartElement()) {
             if (m_reader.name() != QLatin1String("TIME_SLOT")) {
-                fail(tr("TIME_ORDER holds TIME_SLOT elements only, not %1").arg(m_reader.name()));
+                fail(Text::tr("TIME_ORDER holds TIME_SLOT elements only, not %1").arg(m_reader.name()));
             }
             const QString id = required("TIME_SLOT_ID");
             if (m_slotIndex.contains(id))
-                fail(tr("time slot %1 is defined twice").arg(id));
+                fail(Text::tr("time slot %1 is defined twice").arg(id));
             std::optional<qint64> value;
             if (hasAttr("TIME_VALUE"))
                 value = integer(attr("TIME_VALUE"), "TIME_VALUE");
@@ -224,7 +224,7 @@ private:
         }
         while (m_reader.readNextStartElement()) {
             if (m_reader.name() != QLatin1String("ANNOTATION"))
-                fail(tr("TIER holds ANNOTATION elements only, not %1").arg(m_reader.name()));
+                fail(Text::tr("TIER holds ANNOTATION elements only, not %1").arg(m_reader.name()));
             while (m_reader.readNextStartElement())
                 t.annotations.push_back(readAnnotation());
         }
@@ -247,11 +247,11 @@ private:
             a.ref = required("ANNOTATION_REF");
             a.previous = attr("PREVIOUS_ANNOTATION");
         } else {
-            fail(tr("expected ALIGNABLE_ANNOTATION or REF_ANNOTATION, found %1").arg(name));
+            fail(Text::tr("expected ALIGNABLE_ANNOTATION or REF_ANNOTATION, found %1").arg(name));
         }
         for (const char *dropped : {"EXT_REF", "LANG_REF", "SVG_REF"})
             if (hasAttr(dropped))
-                note(tr("The %1 attribute of single annotations is not kept.").arg(QLatin1String(dropped)));
+                note(Text::tr("The %1 attribute of single annotations is not kept.").arg(QLatin1String(dropped)));
         while (m_reader.readNextStartElement()) {
             if (m_reader.name() == QLatin1String("ANNOTATION_VALUE"))
                 a.value = m_reader.readElementText();
@@ -290,7 +290,7 @@ private:
         cv.id = required("CV_ID");
         cv.description = attr("DESCRIPTION");
         if (hasAttr("EXT_REF"))
-            note(tr("The EXT_REF of controlled vocabularies is not kept."));
+            note(Text::tr("The EXT_REF of controlled vocabularies is not kept."));
         bool languageSet = false;
         auto sameLanguage = [&](const QString &lang) {
             if (!languageSet) {
@@ -301,7 +301,7 @@ private:
             }
             if (lang.isEmpty() || lang == cv.language)
                 return true;
-            note(tr("Vocabulary %1 has values in several languages; only %2 is kept.").arg(cv.id, cv.language));
+            note(Text::tr("Vocabulary %1 has values in several languages; only %2 is kept.").arg(cv.id, cv.language));
             return false;
         };
         while (m_reader.readNextStartElement()) {
@@ -371,7 +371,7 @@ private:
             }
         }
         if (unvalued > 0)
-            note(tr("%1 time slots had no time value; they were placed evenly between their aligned "
+            note(Text::tr("%1 time slots had no time value; they were placed evenly between their aligned "
                     "neighbours and are written back aligned.").arg(unvalued));
         return t;
     }
@@ -389,7 +389,7 @@ private:
             QHash<QString, std::vector<const RawAnnotation *>> children;  // by ANNOTATION_REF
             for (const RawAnnotation &a : t.annotations) {
                 if (where.contains(a.id))
-                    fail(tr("annotation id %1 is used twice").arg(a.id), a.line, a.column);
+                    fail(Text::tr("annotation id %1 is used twice").arg(a.id), a.line, a.column);
                 where.insert(a.id, {&t, &a});
                 if (!a.alignable)
                     children[a.ref].push_back(&a);
@@ -406,7 +406,7 @@ private:
                                 }));
                     });
                     if (next == list.end() || std::find(ordered.begin(), ordered.end(), *next) != ordered.end())
-                        fail(tr("the PREVIOUS_ANNOTATION chain of annotation %1 is broken").arg(list.front()->id),
+                        fail(Text::tr("the PREVIOUS_ANNOTATION chain of annotation %1 is broken").arg(list.front()->id),
                              list.front()->line, list.front()->column);
                     ordered.push_back(*next);
                     previous = (*next)->id;
@@ -429,15 +429,15 @@ private:
             if (a.alignable) {
                 for (const QString &slot : {a.slot1, a.slot2})
                     if (!m_slotIndex.contains(slot))
-                        fail(tr("annotation %1 refers to an unknown time slot %2").arg(a.id, slot), a.line, a.column);
+                        fail(Text::tr("annotation %1 refers to an unknown time slot %2").arg(a.id, slot), a.line, a.column);
                 s = {slotTime[size_t(m_slotIndex[a.slot1])], slotTime[size_t(m_slotIndex[a.slot2])]};
                 if (s.end < s.start)
-                    fail(tr("annotation %1 ends before it starts").arg(a.id), a.line, a.column);
+                    fail(Text::tr("annotation %1 ends before it starts").arg(a.id), a.line, a.column);
             } else {
                 if (!where.contains(a.ref))
-                    fail(tr("annotation %1 refers to an unknown annotation %2").arg(a.id, a.ref), a.line, a.column);
+                    fail(Text::tr("annotation %1 refers to an unknown annotation %2").arg(a.id, a.ref), a.line, a.column);
                 if (inProgress.contains(id))
-                    fail(tr("annotation %1 refers to itself through its parents").arg(a.id), a.line, a.column);
+                    fail(Text::tr("annotation %1 refers to itself through its parents").arg(a.id), a.line, a.column);
                 inProgress.insert(id);
                 const Span p = spanOf(a.ref);
                 inProgress.remove(id);
@@ -521,7 +521,7 @@ private:
                     bool ok = false;
                     const double v = a.value.trimmed().toDouble(&ok);
                     if (!ok)
-                        fail(tr("annotation %1 on tier %2 must hold a number, not '%3'").arg(a.id, t.id, a.value),
+                        fail(Text::tr("annotation %1 on tier %2 must hold a number, not '%3'").arg(a.id, t.id, a.value),
                              a.line, a.column);
                     (*f == eaf::Field::Value ? target.value : target.apex) = v;
                     break;
@@ -538,9 +538,9 @@ private:
                 continue;
             const LinguisticType *lt = type(raw.type);
             if (!lt)
-                fail(tr("tier %1 refers to an unknown linguistic type %2").arg(raw.id, raw.type), raw.line, raw.column);
+                fail(Text::tr("tier %1 refers to an unknown linguistic type %2").arg(raw.id, raw.type), raw.line, raw.column);
             if (!lt->vocabulary.isEmpty() && !m_set.vocabulary(lt->vocabulary))
-                fail(tr("linguistic type %1 refers to an unknown vocabulary %2").arg(lt->id, lt->vocabulary));
+                fail(Text::tr("linguistic type %1 refers to an unknown vocabulary %2").arg(lt->id, lt->vocabulary));
             Tier t(raw.id, kinds.value(raw.id, TierKind::Interval));
             t.vocabulary = lt->vocabulary;
             t.participant = raw.participant;
@@ -560,7 +560,7 @@ private:
             }
             t.assign(std::move(list));
             if (m_set.tier(t.name))
-                fail(tr("tier id %1 is used twice").arg(t.name), raw.line, raw.column);
+                fail(Text::tr("tier id %1 is used twice").arg(t.name), raw.line, raw.column);
             m_set.addTier(std::move(t));
         }
         return m_set;

@@ -18,10 +18,10 @@ namespace aubs::annotation {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::annotation::Eaf", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::annotation::Eaf)
+};
 
 QString shortest(double v)
 {
@@ -106,7 +106,7 @@ private:
         const double exact = seconds * 1000.0;
         const qint64 rounded = std::llround(exact);
         if (std::fabs(exact - double(rounded)) > 1e-6)
-            note(tr("EAF stores whole milliseconds: finer times were rounded."));
+            note(Text::tr("EAF stores whole milliseconds: finer times were rounded."));
         return rounded;
     }
 
@@ -120,7 +120,7 @@ private:
         // reader) refuses: the tier is written unbound instead, and the note says so.
         QString vocabulary = t.vocabulary;
         if (!vocabulary.isEmpty() && !m_set.vocabularyOf(t)) {
-            note(tr("tier '%1' is bound to vocabulary '%2', which the annotations do not hold: written without it")
+            note(Text::tr("tier '%1' is bound to vocabulary '%2', which the annotations do not hold: written without it")
                      .arg(t.name, vocabulary));
             vocabulary.clear();
         }
@@ -186,7 +186,7 @@ private:
                     const double mid = 0.5 * (a.start + a.end);
                     const std::vector<int> hits = parent->overlapping(mid, std::nextafter(mid, 1e300));
                     if (hits.empty()) {
-                        note(tr("Annotations of symbolic tier %1 outside any annotation of %2 were left out.")
+                        note(Text::tr("Annotations of symbolic tier %1 outside any annotation of %2 were left out.")
                                  .arg(t.name, t.parent));
                         continue;
                     }
@@ -472,7 +472,7 @@ void writeEaf(const AnnotationSet &set, const QString &path, QStringList *notes)
     const QByteArray bytes = eafBytes(set, notes);
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
-        throw FileError(path, tr("cannot write: %1").arg(file.errorString()));
+        throw FileError(path, Text::tr("cannot write: %1").arg(file.errorString()));
 }
 
 }  // namespace aubs::annotation

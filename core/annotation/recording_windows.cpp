@@ -16,14 +16,17 @@ namespace aubs::annotation {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs)
+};
 
 // Key text -> .eaf path, for a file (the empty key: every recording's) or a folder.
 QHash<QString, QString> filesOf(const WindowRequest &request)
 {
     const QFileInfo info(request.annotationsPath);
     if (!info.exists())
-        throw FileError(request.annotationsPath, tr("no such file or folder (expected an .eaf file or a folder of them)"));
+        throw FileError(request.annotationsPath, Text::tr("no such file or folder (expected an .eaf file or a folder of them)"));
     if (info.isFile())
         return {{QString(), request.annotationsPath}};
     return eafFilesByKey(request.annotationsPath, request.pattern);
@@ -54,7 +57,7 @@ void setWindows(metrics::PairedRecording &recording, const AnnotationSet &set, c
         return;
     const Tier *tier = set.tier(request.byLabelTier);
     if (!tier)
-        throw std::invalid_argument(tr("no tier '%1'").arg(request.byLabelTier).toStdString());
+        throw std::invalid_argument(Text::tr("no tier '%1'").arg(request.byLabelTier).toStdString());
     QStringList labels;
     for (const Annotation &a : tier->annotations())
         if (!labels.contains(a.label) && a.end > a.start)
@@ -74,7 +77,7 @@ std::function<void(metrics::PairedRecording &)> annotationWindows(const WindowRe
         if (path.isEmpty()) {
             if (request.restricts())
                 throw FileError(request.annotationsPath,
-                                tr("no annotations for recording %1 (expected %1.eaf)").arg(recording.key.text));
+                                Text::tr("no annotations for recording %1 (expected %1.eaf)").arg(recording.key.text));
             return;
         }
         const AnnotationSet set = readEaf(path);
@@ -84,7 +87,7 @@ std::function<void(metrics::PairedRecording &)> annotationWindows(const WindowRe
             QStringList names;
             for (const Tier &t : set.tiers)
                 names << t.name;
-            throw FileError(path, tr("%1; the file has the tiers: %2").arg(QString::fromUtf8(e.what()), names.join(QLatin1String(", "))));
+            throw FileError(path, Text::tr("%1; the file has the tiers: %2").arg(QString::fromUtf8(e.what()), names.join(QLatin1String(", "))));
         }
     };
 }

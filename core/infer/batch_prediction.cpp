@@ -17,10 +17,10 @@ namespace aubs::infer {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::infer::BatchPrediction", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::infer::BatchPrediction)
+};
 
 // Files per chunk: big enough for the batched GRU path to fill its tiles and threads, small
 // enough that memory stays bounded (only the model's 17 input columns are kept per file).
@@ -81,7 +81,7 @@ BatchResult runBatch(const Model &model, const std::vector<BatchJob> &jobs, cons
             } catch (const FileError &e) {
                 error = e.toString();
             } catch (const std::invalid_argument &) {  // selectChannels: an input channel is absent
-                error = FileError(job.input, tr("lacks some of the model's inputs (%1)")
+                error = FileError(job.input, Text::tr("lacks some of the model's inputs (%1)")
                                                  .arg(model.info.inputChannels.join(QLatin1Char(' ')))).toString();
             }
             step(QFileInfo(job.input).fileName(), error);

@@ -3,7 +3,7 @@
 // independent of the others. Two models are this:
 // - FCNet of the paper's code: linear1 (I -> H), linear2 (H -> H), out (H -> O), then ReLU. The
 //   code (model.ipynb, class FCNet) applies no activation between the layers; we keep that.
-// - the FACS-to-ARKit baseline (baseline_model.h): one affine layer, output clamped to [0, 1].
+// - the FACS-to-ARKit baseline (resources/models/facs_to_arkit_baseline.json): one affine layer, output clamped to [0, 1].
 
 #include "core/infer/network.h"
 

@@ -20,10 +20,10 @@ namespace aubs::infer {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::infer::Model", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::infer::Model)
+};
 
 const QString kBuiltin = QStringLiteral(":builtin:facs_to_arkit_baseline.json");
 
@@ -39,9 +39,9 @@ const Tensor &require(const StateDict &dict, const QString &key, int dims)
 {
     const Tensor *t = dict.find(key);
     if (!t)
-        throw FileError(dict.path, tr("the state_dict has no %1 (its keys: %2)").arg(key, dict.keys().join(QStringLiteral(", "))));
+        throw FileError(dict.path, Text::tr("the state_dict has no %1 (its keys: %2)").arg(key, dict.keys().join(QStringLiteral(", "))));
     if (int(t->shape.size()) != dims)
-        throw FileError(dict.path, tr("%1 has shape %2, expected %3 dimensions").arg(key, shapeText(t->shape)).arg(dims));
+        throw FileError(dict.path, Text::tr("%1 has shape %2, expected %3 dimensions").arg(key, shapeText(t->shape)).arg(dims));
     return *t;
 }
 
@@ -83,13 +83,13 @@ std::shared_ptr<const Network> networkFromStateDict(const StateDict &dict, const
         }
         for (const QString &unsupported : {QStringLiteral("gru.weight_ih_l1"), QStringLiteral("gru.weight_ih_l0_reverse")})
             if (dict.find(unsupported))
-                throw FileError(dict.path, tr("%1: only one unidirectional GRU layer (the paper's models) is supported").arg(unsupported));
+                throw FileError(dict.path, Text::tr("%1: only one unidirectional GRU layer (the paper's models) is supported").arg(unsupported));
         GruWeights w{matrix(dict, QStringLiteral("gru.weight_ih_l0")), matrix(dict, QStringLiteral("gru.weight_hh_l0")),
                      matrix(dict, QStringLiteral("linear.weight")), vector(dict, QStringLiteral("gru.bias_ih_l0")),
                      vector(dict, QStringLiteral("gru.bias_hh_l0")), vector(dict, QStringLiteral("linear.bias"))};
         return std::make_shared<GruNetwork>(architecture, w, architecture != QLatin1String("GRUNetNeg"));
     } catch (const std::invalid_argument &e) {
-        throw FileError(dict.path, tr("%1 weights do not fit together: %2").arg(architecture, QString::fromUtf8(e.what())));
+        throw FileError(dict.path, Text::tr("%1 weights do not fit together: %2").arg(architecture, QString::fromUtf8(e.what())));
     }
 }
 
@@ -101,23 +101,23 @@ QStringList defaultOutputs(int count, const QString &path)
         return vocab::arkitLiveLinkOrder();
     if (count == 61)
         return vocab::arkitLiveLinkOrder() + vocab::rotationChannels();
-    throw FileError(path, tr("the model has %1 outputs; a checkpoint names none, so only the paper's 52 (or 61 with "
+    throw FileError(path, Text::tr("the model has %1 outputs; a checkpoint names none, so only the paper's 52 (or 61 with "
                              "rotations) are understood: describe other outputs in a .aubsmodel manifest").arg(count));
 }
 
 [[noreturn]] void manifestError(const QString &path, const QString &message)
 {
-    throw FileError(path, tr("manifest: %1").arg(message));
+    throw FileError(path, Text::tr("manifest: %1").arg(message));
 }
 
 QStringList stringList(const QJsonValue &v, const QString &path, const QString &field)
 {
     if (!v.isArray())
-        manifestError(path, tr("%1 must be an array of names").arg(field));
+        manifestError(path, Text::tr("%1 must be an array of names").arg(field));
     QStringList out;
     for (const QJsonValue &e : v.toArray()) {
         if (!e.isString())
-            manifestError(path, tr("%1 must hold only strings").arg(field));
+            manifestError(path, Text::tr("%1 must hold only strings").arg(field));
         out << e.toString();
     }
     return out;
@@ -127,7 +127,7 @@ QString canonicalInput(const QString &raw, const QString &path)
 {
     const auto au = names::actionUnit(raw);
     if (!au)
-        manifestError(path, tr("input channel %1 is not an action unit").arg(raw));
+        manifestError(path, Text::tr("input channel %1 is not an action unit").arg(raw));
     return *au;
 }
 
@@ -135,7 +135,7 @@ QString canonicalOutput(const QString &raw, const QString &path)
 {
     const auto bs = names::blendShape(raw);
     if (!bs)
-        manifestError(path, tr("output channel %1 is not an ARKit blend shape or rotation").arg(raw));
+        manifestError(path, Text::tr("output channel %1 is not an ARKit blend shape or rotation").arg(raw));
     return *bs;
 }
 
@@ -147,16 +147,16 @@ std::shared_ptr<const Network> linearMap(const QJsonObject &map, const ModelInfo
     for (auto it = map.begin(); it != map.end(); ++it) {
         const int row = int(info.outputChannels.indexOf(canonicalOutput(it.key(), path)));
         if (row < 0)
-            manifestError(path, tr("map entry %1 is not among the outputs").arg(it.key()));
+            manifestError(path, Text::tr("map entry %1 is not among the outputs").arg(it.key()));
         const QJsonObject weights = it.value().toObject().value(QLatin1String("weights")).toObject();
         if (weights.isEmpty())
-            manifestError(path, tr("map entry %1 has no \"weights\" object").arg(it.key()));
+            manifestError(path, Text::tr("map entry %1 has no \"weights\" object").arg(it.key()));
         for (auto w = weights.begin(); w != weights.end(); ++w) {
             const int col = int(info.inputChannels.indexOf(canonicalInput(w.key(), path)));
             if (col < 0)
-                manifestError(path, tr("map entry %1 uses %2, which is not an input").arg(it.key(), w.key()));
+                manifestError(path, Text::tr("map entry %1 uses %2, which is not an input").arg(it.key(), w.key()));
             if (!w.value().isDouble())
-                manifestError(path, tr("map entry %1: the weight of %2 is not a number").arg(it.key(), w.key()));
+                manifestError(path, Text::tr("map entry %1: the weight of %2 is not a number").arg(it.key(), w.key()));
             layer.weight(row, col) = float(w.value().toDouble());
         }
     }
@@ -168,7 +168,7 @@ std::shared_ptr<const Network> linearMap(const QJsonObject &map, const ModelInfo
 
 QString ModelInfo::provenance() const
 {
-    return tr("%1 (%2) from %3").arg(name, architecture, sourcePath);
+    return Text::tr("%1 (%2) from %3").arg(name, architecture, sourcePath);
 }
 
 QStringList knownArchitectures()
@@ -185,7 +185,7 @@ static std::shared_ptr<const Network> checkpointNetwork(const QString &path, con
     if (architecture.isEmpty())
         architecture = dict.find(QStringLiteral("linear1.weight")) ? QStringLiteral("FCNet") : QStringLiteral("GRUNetPack");
     if (!knownArchitectures().contains(architecture) || architecture == QLatin1String("LinearMap"))
-        throw FileError(path, tr("architecture %1 is not one of GRUNetPack, GRUNet, GRUNetNeg, FCNet").arg(architecture));
+        throw FileError(path, Text::tr("architecture %1 is not one of GRUNetPack, GRUNet, GRUNetNeg, FCNet").arg(architecture));
     return networkFromStateDict(dict, architecture);
 }
 
@@ -199,11 +199,11 @@ Model modelFromCheckpoint(const QString &path, const QString &requested)
     info.sourcePath = QFileInfo(path).absoluteFilePath();
     info.name = QFileInfo(path).completeBaseName();
     if (const auto *gru = dynamic_cast<const GruNetwork *>(model.network.get()))
-        info.description = tr("%1, GRU hidden size %2, read from a PyTorch state_dict").arg(architecture).arg(gru->hiddenSize());
+        info.description = Text::tr("%1, GRU hidden size %2, read from a PyTorch state_dict").arg(architecture).arg(gru->hiddenSize());
     else
-        info.description = tr("%1, read from a PyTorch state_dict").arg(architecture);
+        info.description = Text::tr("%1, read from a PyTorch state_dict").arg(architecture);
     if (model.network->inputSize() != int(vocab::openFaceIntensityAus().size()))
-        throw FileError(path, tr("the model takes %1 inputs; a checkpoint names none, so only the paper's 17 OpenFace "
+        throw FileError(path, Text::tr("the model takes %1 inputs; a checkpoint names none, so only the paper's 17 OpenFace "
                                  "intensities are understood: describe other inputs in a .aubsmodel manifest")
                                   .arg(model.network->inputSize()));
     info.inputChannels = vocab::openFaceIntensityAus();
@@ -216,17 +216,17 @@ Model modelFromManifestJson(const QByteArray &json, const QString &path)
     QJsonParseError error;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &error);
     if (doc.isNull())
-        manifestError(path, tr("JSON error at byte %1: %2").arg(error.offset).arg(error.errorString()));
+        manifestError(path, Text::tr("JSON error at byte %1: %2").arg(error.offset).arg(error.errorString()));
     const QJsonObject root = doc.object();
     if (root.value(QLatin1String("format")).toString() != QLatin1String("aubsmodel"))
-        manifestError(path, tr("\"format\" must be \"aubsmodel\""));
+        manifestError(path, Text::tr("\"format\" must be \"aubsmodel\""));
     if (root.value(QLatin1String("version")).toInt() != 1)
-        manifestError(path, tr("only \"version\": 1 is understood"));
+        manifestError(path, Text::tr("only \"version\": 1 is understood"));
 
     ModelInfo info;
     info.architecture = root.value(QLatin1String("architecture")).toString();
     if (!knownArchitectures().contains(info.architecture))
-        manifestError(path, tr("\"architecture\" %1 is not one of %2")
+        manifestError(path, Text::tr("\"architecture\" %1 is not one of %2")
                                 .arg(info.architecture, knownArchitectures().join(QStringLiteral(", "))));
     info.sourcePath = path.startsWith(QLatin1Char(':')) ? path : QFileInfo(path).absoluteFilePath();
     info.name = root.value(QLatin1String("name")).toString(QFileInfo(path).completeBaseName());
@@ -245,10 +245,10 @@ Model modelFromManifestJson(const QByteArray &json, const QString &path)
     else if (pre == QLatin1String("none"))
         info.preprocessing = Preprocessing::None;
     else
-        manifestError(path, tr("input.preprocessing %1 is not \"moving_average\" or \"none\"").arg(pre));
+        manifestError(path, Text::tr("input.preprocessing %1 is not \"moving_average\" or \"none\"").arg(pre));
     info.movingAverageWindow = input.value(QLatin1String("window")).toInt(6);
     if (info.movingAverageWindow < 1)
-        manifestError(path, tr("input.window must be at least 1"));
+        manifestError(path, Text::tr("input.window must be at least 1"));
 
     const QJsonObject output = root.value(QLatin1String("output")).toObject();
     for (const QString &c : stringList(output.value(QLatin1String("channels")), path, QStringLiteral("output.channels")))
@@ -256,7 +256,7 @@ Model modelFromManifestJson(const QByteArray &json, const QString &path)
     const QJsonArray clamp = output.value(QLatin1String("clamp")).toArray();
     const bool clamped = !clamp.isEmpty();
     if (clamped && (clamp.size() != 2 || clamp[0].toDouble() != 0.0 || clamp[1].toDouble() != 1.0))
-        manifestError(path, tr("output.clamp supports only [0, 1]"));
+        manifestError(path, Text::tr("output.clamp supports only [0, 1]"));
 
     Model model;
     if (info.architecture == QLatin1String("LinearMap")) {
@@ -264,17 +264,17 @@ Model modelFromManifestJson(const QByteArray &json, const QString &path)
     } else {
         const QString weights = root.value(QLatin1String("weights")).toString();
         if (weights.isEmpty())
-            manifestError(path, tr("\"weights\" must name the .pth checkpoint"));
+            manifestError(path, Text::tr("\"weights\" must name the .pth checkpoint"));
         if (clamped)
-            manifestError(path, tr("output.clamp is only for LinearMap models (the paper's networks are not clamped)"));
+            manifestError(path, Text::tr("output.clamp is only for LinearMap models (the paper's networks are not clamped)"));
         const QString weightsPath = QDir(QFileInfo(path).absolutePath()).filePath(weights);
         model.network = checkpointNetwork(weightsPath, info.architecture);
     }
     if (model.network->inputSize() != info.inputChannels.size())
-        manifestError(path, tr("input.channels names %1 channels, the network takes %2")
+        manifestError(path, Text::tr("input.channels names %1 channels, the network takes %2")
                                 .arg(info.inputChannels.size()).arg(model.network->inputSize()));
     if (model.network->outputSize() != info.outputChannels.size())
-        manifestError(path, tr("output.channels names %1 channels, the network gives %2")
+        manifestError(path, Text::tr("output.channels names %1 channels, the network gives %2")
                                 .arg(info.outputChannels.size()).arg(model.network->outputSize()));
     model.info = std::move(info);
     return model;
@@ -284,10 +284,10 @@ Model modelFromManifest(const QString &path)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
-        throw FileError(path, tr("cannot open: %1").arg(f.errorString()));
+        throw FileError(path, Text::tr("cannot open: %1").arg(f.errorString()));
     constexpr qint64 kMaxManifestBytes = 16 << 20;
     if (f.size() > kMaxManifestBytes)
-        throw FileError(path, tr("a manifest of %1 bytes is too large").arg(f.size()));
+        throw FileError(path, Text::tr("a manifest of %1 bytes is too large").arg(f.size()));
     return modelFromManifestJson(f.readAll(), path);
 }
 

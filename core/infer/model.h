@@ -2,7 +2,8 @@
 // A model the studio can run: a network plus what a checkpoint lacks (which channels go in, in
 // which order and scale, how they are smoothed first, which channels come out, the rate it was
 // trained at, where it came from). Three ways to get one, all through loadModel:
-// - "baseline": the FACS-to-ARKit linear mapping built into the binary (baseline_model.h);
+// - "baseline": the FACS-to-ARKit linear mapping built into the binary
+//   (resources/models/facs_to_arkit_baseline.json, compiled in through baseline_model_json.h.in);
 // - a .pth checkpoint of the paper's code, with the paper's metadata as defaults;
 // - a .aubsmodel manifest (JSON, see docs/infer.md) that names its checkpoint and metadata,
 //   or holds a linear map itself (the baseline's own format).
@@ -17,7 +18,7 @@
 namespace aubs::infer {
 
 enum class Preprocessing {
-    MovingAverage,  // the paper's trailing moving average with mean fill (paper-method.md, step 1)
+    MovingAverage,  // the paper's trailing moving average with mean fill (docs/infer.md, "Input")
     None,           // raw AU intensities (times the scale)
 };
 

@@ -11,14 +11,14 @@ namespace aubs::infer {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::infer::Prediction", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::infer::Prediction)
+};
 
 QString trackName(const Track &t)
 {
-    return t.source().path.isEmpty() ? tr("(AU track)") : t.source().path;
+    return t.source().path.isEmpty() ? Text::tr("(AU track)") : t.source().path;
 }
 
 Track toTrack(const ModelInfo &info, const Track &au, const FrameMatrix &output, bool raw)
@@ -29,9 +29,9 @@ Track toTrack(const ModelInfo &info, const Track &au, const FrameMatrix &output,
     SourceInfo source;
     source.format = QStringLiteral("prediction");
     const QString pre = info.preprocessing == Preprocessing::None || raw
-                            ? tr("raw intensities")
-                            : tr("%1-frame trailing moving average with mean fill").arg(info.movingAverageWindow);
-    source.notes = tr("predicted by %1 from %2; input: %3 AU intensities x %4, %5")
+                            ? Text::tr("raw intensities")
+                            : Text::tr("%1-frame trailing moving average with mean fill").arg(info.movingAverageWindow);
+    source.notes = Text::tr("predicted by %1 from %2; input: %3 AU intensities x %4, %5")
                        .arg(info.provenance(), trackName(au))
                        .arg(info.inputChannels.size())
                        .arg(double(info.inputScale))
@@ -50,17 +50,17 @@ FrameMatrix prepareInput(const ModelInfo &info, const Track &au, bool raw)
     for (int r = 0; r < info.inputChannels.size(); ++r) {
         const int c = au.channelIndex(info.inputChannels[r]);
         if (c < 0)
-            throw FileError(trackName(au), tr("the model needs channel %1, which the track lacks").arg(info.inputChannels[r]));
+            throw FileError(trackName(au), Text::tr("the model needs channel %1, which the track lacks").arg(info.inputChannels[r]));
         const float *values = au.channelData(c);
         for (int i = 0; i < frames; ++i) {
             if (std::isnan(values[i]))
-                throw FileError(trackName(au), tr("%1 is missing at frame %2 (time %3 s): the model needs every value")
+                throw FileError(trackName(au), Text::tr("%1 is missing at frame %2 (time %3 s): the model needs every value")
                                                    .arg(info.inputChannels[r]).arg(i + 1).arg(au.timeAt(i)));
             column[size_t(i)] = double(values[i]) * double(info.inputScale);
         }
         if (info.preprocessing == Preprocessing::MovingAverage && !raw && frames > 0) {
             if (frames < info.movingAverageWindow)
-                throw FileError(trackName(au), tr("%1 frames are fewer than the %2-frame moving average needs (use raw input)")
+                throw FileError(trackName(au), Text::tr("%1 frames are fewer than the %2-frame moving average needs (use raw input)")
                                                    .arg(frames).arg(info.movingAverageWindow));
             column = align::trailingMovingAverageMeanFill(column, info.movingAverageWindow);
         }

@@ -11,10 +11,10 @@ namespace aubs::infer {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::infer::StateDictPickle", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::infer::StateDictPickle)
+};
 
 struct Value;
 using ValuePtr = std::shared_ptr<Value>;
@@ -98,13 +98,13 @@ public:
 private:
     [[noreturn]] void fail(const QString &message) const
     {
-        throw FileError(m_path, tr("%1, byte %2: %3").arg(m_entry).arg(m_opOffset).arg(message));
+        throw FileError(m_path, Text::tr("%1, byte %2: %3").arg(m_entry).arg(m_opOffset).arg(message));
     }
 
     const unsigned char *take(size_t n)
     {
         if (n > m_size - m_pos)
-            fail(tr("the pickle ends inside an opcode's argument"));
+            fail(Text::tr("the pickle ends inside an opcode's argument"));
         const unsigned char *p = m_data + m_pos;
         m_pos += n;
         return p;
@@ -123,7 +123,7 @@ private:
         while (m_pos < m_size && m_data[m_pos] != '\n')
             ++m_pos;
         if (m_pos >= m_size)
-            fail(tr("a GLOBAL name is not terminated"));
+            fail(Text::tr("a GLOBAL name is not terminated"));
         ++m_pos;
         return QString::fromUtf8(reinterpret_cast<const char *>(m_data + start), qsizetype(m_pos - start - 1));
     }
@@ -150,13 +150,13 @@ private:
     void push(ValuePtr v)
     {
         if (m_stack.size() >= kMaxStack)
-            fail(tr("the pickle's stack grows beyond %1 values").arg(kMaxStack));
+            fail(Text::tr("the pickle's stack grows beyond %1 values").arg(kMaxStack));
         m_stack.push_back(std::move(v));
     }
     ValuePtr pop()
     {
         if (m_stack.size() <= (m_marks.empty() ? 0 : m_marks.back()))
-            fail(tr("stack underflow"));
+            fail(Text::tr("stack underflow"));
         ValuePtr v = std::move(m_stack.back());
         m_stack.pop_back();
         return v;
@@ -164,14 +164,14 @@ private:
     ValuePtr &top()
     {
         if (m_stack.size() <= (m_marks.empty() ? 0 : m_marks.back()))
-            fail(tr("stack underflow"));
+            fail(Text::tr("stack underflow"));
         return m_stack.back();
     }
     // The values pushed since the last MARK, removing them and the mark.
     std::vector<ValuePtr> popToMark()
     {
         if (m_marks.empty())
-            fail(tr("no MARK before this opcode"));
+            fail(Text::tr("no MARK before this opcode"));
         const size_t mark = m_marks.back();
         m_marks.pop_back();
         std::vector<ValuePtr> items(std::make_move_iterator(m_stack.begin() + qsizetype(mark)),
@@ -188,16 +188,16 @@ private:
     void setItems(Value &dict, const std::vector<ValuePtr> &kv)
     {
         if (dict.kind != Value::Kind::Dict)
-            fail(tr("SETITEM(S) on a %1, not a dict").arg(kindName(dict.kind)));
+            fail(Text::tr("SETITEM(S) on a %1, not a dict").arg(kindName(dict.kind)));
         if (kv.size() % 2 != 0)
-            fail(tr("SETITEMS with an odd number of values"));
+            fail(Text::tr("SETITEMS with an odd number of values"));
         for (size_t i = 0; i < kv.size(); i += 2)
             dict.entries.emplace_back(kv[i], kv[i + 1]);
     }
     void appendItems(Value &list, const std::vector<ValuePtr> &items)
     {
         if (list.kind != Value::Kind::List)
-            fail(tr("APPEND(S) on a %1, not a list").arg(kindName(list.kind)));
+            fail(Text::tr("APPEND(S) on a %1, not a list").arg(kindName(list.kind)));
         list.items.insert(list.items.end(), items.begin(), items.end());
     }
 
@@ -205,7 +205,7 @@ private:
     {
         const QString full = module + QLatin1Char('.') + name;
         if (!isAllowedGlobal(full))
-            fail(tr("forbidden global %1: a state_dict needs only OrderedDict, tensor rebuilding and storage "
+            fail(Text::tr("forbidden global %1: a state_dict needs only OrderedDict, tensor rebuilding and storage "
                     "types; the checkpoint is not loaded").arg(full));
         auto v = make(Value::Kind::Global);
         v->text = full;
@@ -230,11 +230,11 @@ private:
 std::vector<qint64> Machine::intTuple(const ValuePtr &v, const char *what)
 {
     if (v->kind != Value::Kind::Tuple)
-        fail(tr("tensor %1 is a %2, expected a tuple of ints").arg(QLatin1String(what), kindName(v->kind)));
+        fail(Text::tr("tensor %1 is a %2, expected a tuple of ints").arg(QLatin1String(what), kindName(v->kind)));
     std::vector<qint64> out;
     for (const ValuePtr &i : v->items) {
         if (i->kind != Value::Kind::Int)
-            fail(tr("tensor %1 holds a %2, expected ints").arg(QLatin1String(what), kindName(i->kind)));
+            fail(Text::tr("tensor %1 holds a %2, expected ints").arg(QLatin1String(what), kindName(i->kind)));
         out.push_back(i->integer);
     }
     return out;
@@ -247,9 +247,9 @@ ValuePtr Machine::persistentLoad(const ValuePtr &pid)
     if (pid->kind != Value::Kind::Tuple || f.size() != 5 || f[0]->kind != Value::Kind::String ||
         f[0]->text != QLatin1String("storage") || f[1]->kind != Value::Kind::Global || !isStorageType(f[1]->text) ||
         f[2]->kind != Value::Kind::String || f[3]->kind != Value::Kind::String || f[4]->kind != Value::Kind::Int)
-        fail(tr("persistent id is not ('storage', torch.<Type>Storage, key, location, numel)"));
+        fail(Text::tr("persistent id is not ('storage', torch.<Type>Storage, key, location, numel)"));
     if (f[4]->integer < 0)
-        fail(tr("storage %1 has a negative size").arg(f[2]->text));
+        fail(Text::tr("storage %1 has a negative size").arg(f[2]->text));
     auto v = make(Value::Kind::Storage);
     v->storage = {f[1]->text.mid(6), f[2]->text, f[3]->text, f[4]->integer};
     return v;
@@ -258,32 +258,32 @@ ValuePtr Machine::persistentLoad(const ValuePtr &pid)
 ValuePtr Machine::reduce(const ValuePtr &callable, const ValuePtr &args)
 {
     if (callable->kind != Value::Kind::Global)
-        fail(tr("REDUCE on a %1: only allow-listed globals can be called").arg(kindName(callable->kind)));
+        fail(Text::tr("REDUCE on a %1: only allow-listed globals can be called").arg(kindName(callable->kind)));
     if (args->kind != Value::Kind::Tuple)
-        fail(tr("REDUCE arguments are a %1, not a tuple").arg(kindName(args->kind)));
+        fail(Text::tr("REDUCE arguments are a %1, not a tuple").arg(kindName(args->kind)));
     const auto &a = args->items;
     if (callable->text == kOrderedDict) {
         if (!a.empty())
-            fail(tr("OrderedDict called with arguments"));
+            fail(Text::tr("OrderedDict called with arguments"));
         return makeContainer(Value::Kind::Dict);
     }
     if (callable->text == kRebuildTensor) {
         // (storage, storage_offset, size, stride, requires_grad, backward_hooks[, metadata])
         if (a.size() < 6 || a.size() > 7 || a[0]->kind != Value::Kind::Storage || a[1]->kind != Value::Kind::Int)
-            fail(tr("_rebuild_tensor_v2 arguments are not (storage, offset, size, stride, requires_grad, hooks)"));
+            fail(Text::tr("_rebuild_tensor_v2 arguments are not (storage, offset, size, stride, requires_grad, hooks)"));
         auto v = make(Value::Kind::Tensor);
         v->tensor = {a[0]->storage, a[1]->integer, intTuple(a[2], "size"), intTuple(a[3], "stride")};
         if (v->tensor.size.size() != v->tensor.stride.size())
-            fail(tr("tensor size and stride have different lengths"));
+            fail(Text::tr("tensor size and stride have different lengths"));
         return v;
     }
     if (callable->text == kRebuildParameter) {
         // (data, requires_grad, backward_hooks): the parameter's tensor is all inference needs.
         if (a.size() != 3 || a[0]->kind != Value::Kind::Tensor)
-            fail(tr("_rebuild_parameter arguments are not (tensor, requires_grad, hooks)"));
+            fail(Text::tr("_rebuild_parameter arguments are not (tensor, requires_grad, hooks)"));
         return a[0];
     }
-    fail(tr("%1 cannot be called").arg(callable->text));  // storage types are only persistent-id tags
+    fail(Text::tr("%1 cannot be called").arg(callable->text));  // storage types are only persistent-id tags
 }
 
 ValuePtr Machine::run()
@@ -295,7 +295,7 @@ ValuePtr Machine::run()
         case 0x80: {  // PROTO
             const unsigned proto = *take(1);
             if (proto < 2 || proto > 5)
-                fail(tr("pickle protocol %1 is not supported (2 to 5 are)").arg(proto));
+                fail(Text::tr("pickle protocol %1 is not supported (2 to 5 are)").arg(proto));
             break;
         }
         case 0x95: take(8); break;  // FRAME: a size hint only
@@ -318,7 +318,7 @@ ValuePtr Machine::run()
         case 0x8a: {  // LONG1
             const size_t n = *take(1);
             if (n > 8)
-                fail(tr("an integer of %1 bytes is too large").arg(n));
+                fail(Text::tr("an integer of %1 bytes is too large").arg(n));
             quint64 v = littleEndian(n);
             if (n > 0 && n < 8 && (v >> (8 * n - 1)) & 1)
                 v |= ~quint64(0) << (8 * n);  // sign-extend
@@ -385,7 +385,7 @@ ValuePtr Machine::run()
             const quint32 index = quint32(littleEndian(op == 'h' ? 1 : 4));
             const auto it = m_memo.constFind(index);
             if (it == m_memo.constEnd())
-                fail(tr("memo entry %1 was never stored").arg(index));
+                fail(Text::tr("memo entry %1 was never stored").arg(index));
             push(*it);
             break;
         }
@@ -399,7 +399,7 @@ ValuePtr Machine::run()
             ValuePtr name = pop();
             ValuePtr module = pop();
             if (name->kind != Value::Kind::String || module->kind != Value::Kind::String)
-                fail(tr("STACK_GLOBAL needs two strings"));
+                fail(Text::tr("STACK_GLOBAL needs two strings"));
             global(module->text, name->text);
             break;
         }
@@ -413,17 +413,17 @@ ValuePtr Machine::run()
         case 'b': {  // BUILD: torch sets the state_dict's _metadata attribute this way
             ValuePtr state = pop();
             if (top()->kind != Value::Kind::Dict || (state->kind != Value::Kind::Dict && state->kind != Value::Kind::None))
-                fail(tr("BUILD of a %1 with a %2 state: only a dict's metadata may be set")
+                fail(Text::tr("BUILD of a %1 with a %2 state: only a dict's metadata may be set")
                          .arg(kindName(top()->kind), kindName(state->kind)));
             break;  // the metadata (module versions) does not affect inference
         }
         default:
-            fail(tr("pickle opcode 0x%1%2 is not allowed in a state_dict")
+            fail(Text::tr("pickle opcode 0x%1%2 is not allowed in a state_dict")
                      .arg(op, 2, 16, QLatin1Char('0'))
                      .arg(op >= 0x20 && op < 0x7f ? QStringLiteral(" ('%1')").arg(QLatin1Char(char(op))) : QString()));
         }
     }
-    fail(tr("the pickle has no STOP opcode"));
+    fail(Text::tr("the pickle has no STOP opcode"));
 }
 
 }  // namespace
@@ -434,13 +434,13 @@ std::vector<std::pair<QString, TensorRef>> unpickleStateDict(const QByteArray &p
     Machine machine(pickle, path, entry);  // alive until the result is read (~Machine empties it)
     const ValuePtr root = machine.run();
     if (root->kind != Value::Kind::Dict)
-        throw FileError(path, tr("%1 holds a %2, not a state_dict (a dict of tensors)").arg(entry, kindName(root->kind)));
+        throw FileError(path, Text::tr("%1 holds a %2, not a state_dict (a dict of tensors)").arg(entry, kindName(root->kind)));
     std::vector<std::pair<QString, TensorRef>> out;
     for (const auto &[key, value] : root->entries) {
         if (key->kind != Value::Kind::String)
-            throw FileError(path, tr("%1: a state_dict key is a %2, not a string").arg(entry, kindName(key->kind)));
+            throw FileError(path, Text::tr("%1: a state_dict key is a %2, not a string").arg(entry, kindName(key->kind)));
         if (value->kind != Value::Kind::Tensor)
-            throw FileError(path, tr("%1: %2 is a %3, not a tensor").arg(entry, key->text, kindName(value->kind)));
+            throw FileError(path, Text::tr("%1: %2 is a %3, not a tensor").arg(entry, key->text, kindName(value->kind)));
         out.emplace_back(key->text, value->tensor);
     }
     return out;

@@ -16,10 +16,10 @@ static_assert(std::endian::native == std::endian::little, "storages are read as 
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::infer::TorchCheckpoint", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::infer::TorchCheckpoint)
+};
 
 constexpr qint64 kMaxPickleBytes = 64LL << 20;    // a state_dict's pickle is a few kB
 constexpr qint64 kMaxStorageBytes = 1LL << 30;    // 1 GiB: far beyond any model the studio runs
@@ -38,7 +38,7 @@ QString archivePrefix(const ZipArchive &zip)
     for (const QString &name : zip.entryNames())
         if (name.endsWith(QLatin1String("/data.pkl")) && name.count(QLatin1Char('/')) == 1)
             return name.left(name.size() - int(qstrlen("data.pkl")));
-    throw FileError(zip.path(), tr("zip archive without <archive>/data.pkl: not a PyTorch checkpoint"));
+    throw FileError(zip.path(), Text::tr("zip archive without <archive>/data.pkl: not a PyTorch checkpoint"));
 }
 
 struct Storage {
@@ -56,16 +56,16 @@ Storage loadStorage(const ZipArchive &zip, const QString &prefix, const StorageR
         s.elementSize = 8;
         s.isDouble = true;
     } else {
-        throw FileError(zip.path(), tr("tensor %1 has dtype %2; float32 or float64 expected").arg(key, ref.type));
+        throw FileError(zip.path(), Text::tr("tensor %1 has dtype %2; float32 or float64 expected").arg(key, ref.type));
     }
     const QString entry = prefix + QLatin1String("data/") + ref.key;
     if (!zip.contains(entry))
-        throw FileError(zip.path(), tr("tensor %1: storage entry %2 is missing").arg(key, entry));
+        throw FileError(zip.path(), Text::tr("tensor %1: storage entry %2 is missing").arg(key, entry));
     const qint64 expected = ref.numel * s.elementSize;
     if (ref.numel > kMaxStorageBytes / s.elementSize)
-        throw FileError(zip.path(), tr("tensor %1: storage of %2 elements exceeds the 1 GiB limit").arg(key).arg(ref.numel));
+        throw FileError(zip.path(), Text::tr("tensor %1: storage of %2 elements exceeds the 1 GiB limit").arg(key).arg(ref.numel));
     if (zip.declaredSize(entry) != expected)
-        throw FileError(zip.path(), tr("tensor %1: storage entry %2 has %3 bytes, the pickle says %4 elements (%5 bytes)")
+        throw FileError(zip.path(), Text::tr("tensor %1: storage entry %2 has %3 bytes, the pickle says %4 elements (%5 bytes)")
                                         .arg(key, entry).arg(zip.declaredSize(entry)).arg(ref.numel).arg(expected));
     s.bytes = zip.read(entry, expected);
     return s;
@@ -76,21 +76,21 @@ Tensor materialise(const TensorRef &ref, const Storage &storage, const QString &
     qint64 numel = 1;
     for (qint64 d : ref.size) {
         if (d < 0)
-            throw FileError(path, tr("tensor %1 has a negative dimension %2").arg(key, shapeText(ref.size)));
+            throw FileError(path, Text::tr("tensor %1 has a negative dimension %2").arg(key, shapeText(ref.size)));
         if (d > 0 && numel > kMaxStorageBytes / d)
-            throw FileError(path, tr("tensor %1 of shape %2 is too large").arg(key, shapeText(ref.size)));
+            throw FileError(path, Text::tr("tensor %1 of shape %2 is too large").arg(key, shapeText(ref.size)));
         numel *= d;
     }
     // Contiguous C order: stride[i] is the product of the later sizes (ignored where size is 1).
     qint64 expectedStride = 1;
     for (size_t i = ref.size.size(); i-- > 0;) {
         if (ref.size[i] > 1 && ref.stride[i] != expectedStride)
-            throw FileError(path, tr("tensor %1 of shape %2 has strides %3: only contiguous tensors are read")
+            throw FileError(path, Text::tr("tensor %1 of shape %2 has strides %3: only contiguous tensors are read")
                                       .arg(key, shapeText(ref.size), shapeText(ref.stride)));
         expectedStride *= ref.size[i];
     }
     if (ref.offset < 0 || ref.offset + numel > ref.storage.numel)
-        throw FileError(path, tr("tensor %1 of shape %2 at offset %3 reaches outside its storage of %4 elements")
+        throw FileError(path, Text::tr("tensor %1 of shape %2 at offset %3 reaches outside its storage of %4 elements")
                                   .arg(key, shapeText(ref.size)).arg(ref.offset).arg(ref.storage.numel));
     Tensor t;
     t.shape = ref.size;
@@ -134,7 +134,7 @@ StateDict readTorchCheckpoint(const QString &path)
     if (zip.contains(byteorder)) {
         const QByteArray order = zip.read(byteorder, 16).trimmed();
         if (order != "little")
-            throw FileError(path, tr("%1 says %2; only little-endian checkpoints are read")
+            throw FileError(path, Text::tr("%1 says %2; only little-endian checkpoints are read")
                                       .arg(byteorder, QString::fromLatin1(order)));
     }
     const QString pickleEntry = prefix + QLatin1String("data.pkl");
@@ -148,7 +148,7 @@ StateDict readTorchCheckpoint(const QString &path)
         if (it == storages.end())
             it = storages.insert(ref.storage.key, loadStorage(zip, prefix, ref.storage, key));
         else if (ref.storage.numel * it->elementSize != it->bytes.size())
-            throw FileError(path, tr("tensor %1: storage %2 is described with two different sizes").arg(key, ref.storage.key));
+            throw FileError(path, Text::tr("tensor %1: storage %2 is described with two different sizes").arg(key, ref.storage.key));
         dict.tensors.emplace_back(key, materialise(ref, *it, key, path));
     }
     return dict;

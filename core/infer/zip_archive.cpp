@@ -11,27 +11,27 @@ namespace aubs::infer {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::infer::ZipArchive", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::infer::ZipArchive)
+};
 
 }  // namespace
 
 ZipArchive::ZipArchive(const QString &path) : m_path(path)
 {
     if (!QFileInfo(path).isFile())
-        throw FileError(path, tr("file not found"));
+        throw FileError(path, Text::tr("file not found"));
     m_zip = unzOpen64(QFile::encodeName(path).constData());
     if (!m_zip)
-        throw FileError(path, tr("not a zip archive (PyTorch checkpoints written by torch.save since "
+        throw FileError(path, Text::tr("not a zip archive (PyTorch checkpoints written by torch.save since "
                                  "PyTorch 1.6 are zip files; the older format is not read)"));
     for (int rc = unzGoToFirstFile(m_zip); rc == UNZ_OK; rc = unzGoToNextFile(m_zip)) {
         unz_file_info64 info;
         char name[1024];
         if (unzGetCurrentFileInfo64(m_zip, &info, name, sizeof name, nullptr, 0, nullptr, 0) != UNZ_OK) {
             unzClose(m_zip);
-            throw FileError(path, tr("unreadable zip directory entry"));
+            throw FileError(path, Text::tr("unreadable zip directory entry"));
         }
         m_names << QString::fromUtf8(name);
         m_sizes.push_back(qint64(info.uncompressed_size));
@@ -53,22 +53,22 @@ QByteArray ZipArchive::read(const QString &name, qint64 maxBytes) const
 {
     const qint64 declared = declaredSize(name);
     if (declared < 0)
-        throw FileError(m_path, tr("zip entry %1 is missing").arg(name));
+        throw FileError(m_path, Text::tr("zip entry %1 is missing").arg(name));
     if (declared > maxBytes)
-        throw FileError(m_path, tr("zip entry %1 declares %2 bytes, more than the %3 allowed")
+        throw FileError(m_path, Text::tr("zip entry %1 declares %2 bytes, more than the %3 allowed")
                                     .arg(name).arg(declared).arg(maxBytes));
     if (unzLocateFile(m_zip, name.toUtf8().constData(), 1) != UNZ_OK || unzOpenCurrentFile(m_zip) != UNZ_OK)
-        throw FileError(m_path, tr("zip entry %1 cannot be opened").arg(name));
+        throw FileError(m_path, Text::tr("zip entry %1 cannot be opened").arg(name));
     QByteArray bytes(qsizetype(declared), Qt::Uninitialized);
     const int got = declared > 0 ? unzReadCurrentFile(m_zip, bytes.data(), unsigned(declared)) : 0;
     char extra;
     const int more = unzReadCurrentFile(m_zip, &extra, 1);  // inflating past the declared size is a forgery
     const int closed = unzCloseCurrentFile(m_zip);           // UNZ_CRCERROR when the bytes are corrupt
     if (got != declared || more != 0)
-        throw FileError(m_path, tr("zip entry %1 is truncated or larger than its declared %2 bytes")
+        throw FileError(m_path, Text::tr("zip entry %1 is truncated or larger than its declared %2 bytes")
                                     .arg(name).arg(declared));
     if (closed != UNZ_OK)
-        throw FileError(m_path, tr("zip entry %1 fails its CRC check").arg(name));
+        throw FileError(m_path, Text::tr("zip entry %1 fails its CRC check").arg(name));
     return bytes;
 }
 

@@ -15,7 +15,10 @@ namespace aubs {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs::AtomicWrite", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::AtomicWrite)
+};
 
 QByteArray native(const QString &path) { return QFile::encodeName(path); }
 
@@ -59,7 +62,7 @@ mode_t currentUmask()
 QString systemErrorText(int e)
 {
     if (e == 0)
-        return tr("unknown error");
+        return Text::tr("unknown error");
     return QString::fromLocal8Bit(std::strerror(e));
 }
 
@@ -69,7 +72,7 @@ AtomicOutput::AtomicOutput(QString target, const WriteOptions &options) : m_targ
     struct stat st {};
     if (::stat(native(resolved).constData(), &st) == 0) {
         if (S_ISDIR(st.st_mode))
-            throw FileError(m_target, tr("is a folder, not a file"));
+            throw FileError(m_target, Text::tr("is a folder, not a file"));
         if (!S_ISREG(st.st_mode)) {
             // A device or FIFO: renaming over it would replace the node, so write through it.
             m_inPlace = true;
@@ -77,7 +80,7 @@ AtomicOutput::AtomicOutput(QString target, const WriteOptions &options) : m_targ
             return;
         }
         if ((st.st_mode & 0222) == 0 && !options.replaceReadOnly)
-            throw FileError(m_target, tr("is read-only (mode %1): not replaced")
+            throw FileError(m_target, Text::tr("is read-only (mode %1): not replaced")
                                           .arg(QString::number(st.st_mode & 07777, 8).rightJustified(4, QLatin1Char('0'))));
         m_mode = int(st.st_mode & 07777);
     }
@@ -87,7 +90,7 @@ AtomicOutput::AtomicOutput(QString target, const WriteOptions &options) : m_targ
                               QStringLiteral(".aubs-XXXXXX") + suffix);
     const int fd = ::mkstemps(templ.data(), int(native(suffix).size()));
     if (fd < 0)
-        throw FileError(m_target, tr("cannot write: %1").arg(systemErrorText(errno)));
+        throw FileError(m_target, Text::tr("cannot write: %1").arg(systemErrorText(errno)));
     // mkstemps makes the file 0600; a new output gets the permissions any new file would get.
     const mode_t mode = m_mode >= 0 ? mode_t(m_mode) : (0666 & ~currentUmask());
     const bool chmodOk = ::fchmod(fd, mode) == 0;
@@ -96,7 +99,7 @@ AtomicOutput::AtomicOutput(QString target, const WriteOptions &options) : m_targ
     m_writePath = QFile::decodeName(templ);
     if (!chmodOk) {
         ::unlink(templ.constData());
-        throw FileError(m_target, tr("cannot write: %1").arg(systemErrorText(chmodErr)));
+        throw FileError(m_target, Text::tr("cannot write: %1").arg(systemErrorText(chmodErr)));
     }
     m_target = resolved;
 }
@@ -118,14 +121,14 @@ void AtomicOutput::commit()
     // The writer closed its file; make its bytes durable before they replace the old ones.
     const int fd = ::open(native(m_writePath).constData(), O_RDONLY | O_CLOEXEC);
     if (fd < 0)
-        throw FileError(m_target, tr("cannot write: %1").arg(systemErrorText(errno)));
+        throw FileError(m_target, Text::tr("cannot write: %1").arg(systemErrorText(errno)));
     const bool synced = ::fsync(fd) == 0;
     const int syncErr = errno;
     ::close(fd);
     if (!synced)
-        throw FileError(m_target, tr("cannot write: %1").arg(systemErrorText(syncErr)));
+        throw FileError(m_target, Text::tr("cannot write: %1").arg(systemErrorText(syncErr)));
     if (::rename(native(m_writePath).constData(), native(m_target).constData()) != 0)
-        throw FileError(m_target, tr("cannot write: %1").arg(systemErrorText(errno)));
+        throw FileError(m_target, Text::tr("cannot write: %1").arg(systemErrorText(errno)));
     m_committed = true;
     // The rename itself is durable once the folder is flushed; a failure here loses nothing.
     const int dir = ::open(native(QFileInfo(m_target).absolutePath()).constData(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -141,12 +144,12 @@ void writeFileAtomically(const QString &path, const QByteArray &bytes, const Wri
     const int flags = O_WRONLY | O_CLOEXEC | (out.inPlace() ? O_TRUNC : 0);
     const int fd = ::open(native(out.writePath()).constData(), flags);
     if (fd < 0)
-        throw FileError(path, tr("cannot write: %1").arg(systemErrorText(errno)));
+        throw FileError(path, Text::tr("cannot write: %1").arg(systemErrorText(errno)));
     int err = writeAll(fd, bytes.constData(), bytes.size());
     if (::close(fd) != 0 && err == 0)
         err = errno;
     if (err != 0)
-        throw FileError(path, tr("cannot write: %1").arg(systemErrorText(err)));
+        throw FileError(path, Text::tr("cannot write: %1").arg(systemErrorText(err)));
     out.commit();
 }
 
@@ -165,7 +168,7 @@ void refuseOutputOntoInputs(const QString &output, const QStringList &inputs)
         if (input.isEmpty())
             continue;
         if (sameFile(output, input) || QFileInfo(input).absoluteFilePath() == outAbs)
-            throw FileError(output, tr("is also an input (%1): an output never replaces an input").arg(input));
+            throw FileError(output, Text::tr("is also an input (%1): an output never replaces an input").arg(input));
     }
 }
 

@@ -12,7 +12,10 @@ namespace aubs {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs)
+};
 
 // What differs between the wide blend-shape tables.
 struct TableFlavour {
@@ -37,7 +40,7 @@ Track parseTable(const QByteArray &bytes, const QString &path, const ReadOptions
     if (indexColumn)
         channelNames[0].clear();
     if (const auto [a, b] = firstDuplicate(channelNames); a >= 0)
-        throw FileError(path, tr("column '%1' appears twice (columns %2 and %3)").arg(header[a]).arg(a + 1).arg(b + 1),
+        throw FileError(path, Text::tr("column '%1' appears twice (columns %2 and %3)").arg(header[a]).arg(a + 1).arg(b + 1),
                         headerLine, b + 1);
     const BlendShapeColumns columns = keepOnly(mapBlendShapeColumns(channelNames, path, headerLine), options.channels);
 
@@ -66,7 +69,7 @@ Track parseTable(const QByteArray &bytes, const QString &path, const ReadOptions
         if (timeCol >= 0) {
             const double t = csv.parseDoubleField(row.text[0], header[timeCol], timeCol + 1);
             if (t < lastTime)
-                csv.fail(tr("time %1 s is earlier than the previous row's %2 s").arg(t).arg(lastTime), timeCol + 1);
+                csv.fail(Text::tr("time %1 s is earlier than the previous row's %2 s").arg(t).arg(lastTime), timeCol + 1);
             lastTime = t;
             builder.timestamps().back() = t * timeScale;
         }
@@ -76,27 +79,27 @@ Track parseTable(const QByteArray &bytes, const QString &path, const ReadOptions
         }
     }
     if (builder.rows() == 0)
-        throw FileError(path, tr("no data rows after the header"), headerLine + 1);
+        throw FileError(path, Text::tr("no data rows after the header"), headerLine + 1);
 
-    builder.notes << tr(flavour.description) + (indexColumn ? tr(", leading index column skipped") : QString());
+    builder.notes << Text::tr(flavour.description) + (indexColumn ? Text::tr(", leading index column skipped") : QString());
     builder.notes << mappingNotes(columns);
     if (missingRows)
-        builder.notes << tr("%1 rows with empty or nan cells marked invalid (NaN)").arg(missingRows);
+        builder.notes << Text::tr("%1 rows with empty or nan cells marked invalid (NaN)").arg(missingRows);
     std::vector<double> &ts = builder.timestamps();
     double rate;
     if (timeCol >= 0) {
         const double span = ts.back() - ts.front();
         const double measured = ts.size() > 1 && span > 0 ? double(ts.size() - 1) / span : 0.0;
         rate = options.rateOverrideHz > 0 ? options.rateOverrideHz : measured;
-        builder.notes << tr("timestamps from column '%1'; measured rate %2 Hz").arg(header[timeCol]).arg(measured, 0, 'f', 3);
+        builder.notes << Text::tr("timestamps from column '%1'; measured rate %2 Hz").arg(header[timeCol]).arg(measured, 0, 'f', 3);
     } else {
         rate = options.rateOverrideHz > 0 ? options.rateOverrideHz : flavour.defaultRateHz;
         ts = regularTimestamps(builder.rows(), rate);
         builder.notes << (options.rateOverrideHz > 0
-                              ? tr("no time column: %1 Hz given by the caller").arg(rate)
-                              : tr("no time column: %1 Hz assumed (%2; override with the rate option)")
+                              ? Text::tr("no time column: %1 Hz given by the caller").arg(rate)
+                              : Text::tr("no time column: %1 Hz assumed (%2; override with the rate option)")
                                     .arg(rate)
-                                    .arg(tr(flavour.defaultRateReason)));
+                                    .arg(Text::tr(flavour.defaultRateReason)));
     }
     return builder.build(columns.channels, rate, TrackKind::BlendShapes, path, QLatin1String(flavour.formatId));
 }

@@ -14,7 +14,10 @@ namespace aubs {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs)
+};
 
 void appendFloat(QByteArray &out, float v)
 {
@@ -36,11 +39,11 @@ std::vector<int> sourceColumns(const Track &track, const QStringList &channels, 
             (vocab::isRotation(c) ? absentRotations : absentShapes) << c;
     }
     if (absentShapes.size() == vocab::arkitLiveLinkOrder().size())
-        throw FileError(track.source().path, tr("the track has no ARKit blend-shape channel to write"));
+        throw FileError(track.source().path, Text::tr("the track has no ARKit blend-shape channel to write"));
     if (!absentShapes.isEmpty())
-        warnings << tr("blend shapes absent from the track written as 0: %1").arg(absentShapes.join(QLatin1String(", ")));
+        warnings << Text::tr("blend shapes absent from the track written as 0: %1").arg(absentShapes.join(QLatin1String(", ")));
     if (!absentRotations.isEmpty() && absentRotations.size() < vocab::rotationChannels().size())
-        warnings << tr("rotations absent from the track written as 0: %1").arg(absentRotations.join(QLatin1String(", ")));
+        warnings << Text::tr("rotations absent from the track written as 0: %1").arg(absentRotations.join(QLatin1String(", ")));
     return cols;
 }
 
@@ -73,9 +76,9 @@ void commit(const QByteArray &bytes, const QString &path)
 {
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
-        throw FileError(path, tr("cannot write: %1").arg(f.errorString()));
+        throw FileError(path, Text::tr("cannot write: %1").arg(f.errorString()));
     if (f.write(bytes) != bytes.size() || !f.commit())
-        throw FileError(path, tr("write failed: %1").arg(f.errorString()));
+        throw FileError(path, Text::tr("write failed: %1").arg(f.errorString()));
 }
 
 }  // namespace
@@ -83,13 +86,13 @@ void commit(const QByteArray &bytes, const QString &path)
 QStringList writeLiveLinkFaceCsv(const Track &track, const QString &path)
 {
     if (!(track.nominalRate() > 0))
-        throw FileError(path, tr("the track has no rate: Live Link Face timecodes need one"));
+        throw FileError(path, Text::tr("the track has no rate: Live Link Face timecodes need one"));
     QStringList warnings;
     const QStringList &channels = canonicalBlendShapeOrder();
     const std::vector<int> cols = sourceColumns(track, channels, warnings);
     const int fps = std::max(1, int(std::lround(track.nominalRate())));
     if (std::abs(fps - track.nominalRate()) > 1e-6)
-        warnings << tr("timecode rate %1 fps for a track at %2 Hz (timecodes count whole frames per second)")
+        warnings << Text::tr("timecode rate %1 fps for a track at %2 Hz (timecodes count whole frames per second)")
                         .arg(fps)
                         .arg(track.nominalRate());
     QByteArray out = "Timecode,BlendShapeCount,";
@@ -108,7 +111,7 @@ QStringList writeLiveLinkFaceCsv(const Track &track, const QString &path)
         out += '\n';
     }
     if (nanCells)
-        warnings << tr("%1 NaN values in valid samples written as empty cells").arg(nanCells);
+        warnings << Text::tr("%1 NaN values in valid samples written as empty cells").arg(nanCells);
     commit(out, path);
     return warnings;
 }
@@ -127,9 +130,9 @@ QStringList writePaperCsv(const Track &track, const QString &path)
         out += '\n';
     }
     if (track.invalidCount())
-        warnings << tr("%1 invalid samples written with their values (the paper's layout cannot mark them)").arg(track.invalidCount());
+        warnings << Text::tr("%1 invalid samples written with their values (the paper's layout cannot mark them)").arg(track.invalidCount());
     if (nanCells)
-        warnings << tr("%1 NaN values written as empty cells").arg(nanCells);
+        warnings << Text::tr("%1 NaN values written as empty cells").arg(nanCells);
     commit(out, path);
     return warnings;
 }

@@ -15,7 +15,10 @@ namespace aubs {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs)
+};
 
 // The .npy header is a Python dict literal: {'descr': '<f4', 'fortran_order': False, 'shape': (N, 52), }
 // (NumPy's format.rst). Its three keys are read with regular expressions rather than a Python
@@ -30,7 +33,7 @@ struct NpyHeader {
 NpyHeader readHeader(const QByteArray &bytes, const QString &path)
 {
     if (bytes.size() < 10 || !bytes.startsWith("\x93NUMPY"))
-        throw FileError(path, tr("not a NumPy .npy file (no \\x93NUMPY magic)"));
+        throw FileError(path, Text::tr("not a NumPy .npy file (no \\x93NUMPY magic)"));
     const int major = uchar(bytes[6]);
     qsizetype headerLen, start;
     if (major == 1) {
@@ -38,14 +41,14 @@ NpyHeader readHeader(const QByteArray &bytes, const QString &path)
         start = 10;
     } else if (major == 2 || major == 3) {
         if (bytes.size() < 12)
-            throw FileError(path, tr("truncated .npy header"));
+            throw FileError(path, Text::tr("truncated .npy header"));
         headerLen = qsizetype(qFromLittleEndian<quint32>(bytes.constData() + 8));
         start = 12;
     } else {
-        throw FileError(path, tr(".npy format version %1 is not supported (1 to 3 are)").arg(major));
+        throw FileError(path, Text::tr(".npy format version %1 is not supported (1 to 3 are)").arg(major));
     }
     if (start + headerLen > bytes.size())
-        throw FileError(path, tr("truncated .npy header: %1 bytes announced, %2 present").arg(headerLen).arg(bytes.size() - start));
+        throw FileError(path, Text::tr("truncated .npy header: %1 bytes announced, %2 present").arg(headerLen).arg(bytes.size() - start));
     const QString dict = QString::fromLatin1(bytes.constData() + start, headerLen);
     NpyHeader h;
     h.dataOffset = start + headerLen;
@@ -54,14 +57,14 @@ NpyHeader readHeader(const QByteArray &bytes, const QString &path)
     static const QRegularExpression shapeRe(QStringLiteral("'shape'\\s*:\\s*\\(([^)]*)\\)"));
     const auto d = descrRe.match(dict), f = fortranRe.match(dict), s = shapeRe.match(dict);
     if (!d.hasMatch() || !f.hasMatch() || !s.hasMatch())
-        throw FileError(path, tr(".npy header lacks descr, fortran_order or shape: %1").arg(dict.trimmed()));
+        throw FileError(path, Text::tr(".npy header lacks descr, fortran_order or shape: %1").arg(dict.trimmed()));
     h.descr = d.captured(1);
     h.fortran = f.captured(1) == QLatin1String("True");
     for (const QString &part : s.captured(1).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
         bool ok = false;
         const qint64 n = part.trimmed().toLongLong(&ok);
         if (!ok || n < 0)
-            throw FileError(path, tr(".npy shape '(%1)' is not a tuple of sizes").arg(s.captured(1)));
+            throw FileError(path, Text::tr(".npy shape '(%1)' is not a tuple of sizes").arg(s.captured(1)));
         h.shape.push_back(n);
     }
     return h;
@@ -77,7 +80,7 @@ Track parseEmoTalkNpy(const QByteArray &bytes, const QString &path, const ReadOp
     while (shape.size() > 2 && shape.front() == 1)
         shape.erase(shape.begin());
     if (shape.size() != 2 || shape[1] != 52)
-        throw FileError(path, tr("expected an array of N x 52 blend shapes, found shape (%1)").arg([&] {
+        throw FileError(path, Text::tr("expected an array of N x 52 blend shapes, found shape (%1)").arg([&] {
                             QStringList p;
                             for (qint64 n : h.shape)
                                 p << QString::number(n);
@@ -92,13 +95,13 @@ Track parseEmoTalkNpy(const QByteArray &bytes, const QString &path, const ReadOp
     else if (type == QLatin1String("f8"))
         width = 8;
     else
-        throw FileError(path, tr("expected float32 or float64 values ('<f4', '<f8'), found dtype '%1'").arg(h.descr));
+        throw FileError(path, Text::tr("expected float32 or float64 values ('<f4', '<f8'), found dtype '%1'").arg(h.descr));
     const bool bigEndian = order == QLatin1Char('>');
     if (!bigEndian && order != QLatin1Char('<') && order != QLatin1Char('='))
-        throw FileError(path, tr("unknown byte order in dtype '%1'").arg(h.descr));
+        throw FileError(path, Text::tr("unknown byte order in dtype '%1'").arg(h.descr));
     const long double need = (long double)rows * cols * width;
     if (need > (long double)(bytes.size() - h.dataOffset))
-        throw FileError(path, tr("truncated: shape (%1, %2) of %3 needs %4 bytes of data, the file has %5")
+        throw FileError(path, Text::tr("truncated: shape (%1, %2) of %3 needs %4 bytes of data, the file has %5")
                                   .arg(rows)
                                   .arg(cols)
                                   .arg(h.descr)
@@ -141,15 +144,15 @@ Track parseEmoTalkNpy(const QByteArray &bytes, const QString &path, const ReadOp
     }
     const double rate = options.rateOverrideHz > 0 ? options.rateOverrideHz : kEmoTalkRateHz;
     builder.timestamps() = regularTimestamps(int(rows), rate);
-    builder.notes << tr("EmoTalk .npy, %1 x %2 %3%4, alphabetical ARKit order reordered to canonical")
+    builder.notes << Text::tr("EmoTalk .npy, %1 x %2 %3%4, alphabetical ARKit order reordered to canonical")
                          .arg(rows)
                          .arg(cols)
                          .arg(h.descr)
-                         .arg(h.fortran ? tr(" (Fortran order)") : QString());
-    builder.notes << (options.rateOverrideHz > 0 ? tr("rate %1 Hz given by the caller").arg(rate)
-                                                 : tr("rate %1 Hz (EmoTalk's output rate; the file has no time)").arg(rate));
+                         .arg(h.fortran ? Text::tr(" (Fortran order)") : QString());
+    builder.notes << (options.rateOverrideHz > 0 ? Text::tr("rate %1 Hz given by the caller").arg(rate)
+                                                 : Text::tr("rate %1 Hz (EmoTalk's output rate; the file has no time)").arg(rate));
     if (nonFinite)
-        builder.notes << tr("%1 samples with NaN or infinite values marked invalid (NaN)").arg(nonFinite);
+        builder.notes << Text::tr("%1 samples with NaN or infinite values marked invalid (NaN)").arg(nonFinite);
     return builder.build(columns.channels, rate, TrackKind::BlendShapes, path, QStringLiteral("emotalk-npy"));
 }
 

@@ -18,7 +18,10 @@ namespace aubs {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs)
+};
 
 constexpr qint64 kReusableBufferBytes = qint64(64) << 20;
 
@@ -174,14 +177,14 @@ Track parseTrack(const QByteArray &bytes, const QString &path, Format format, co
     case Format::Audio2FaceJson:
         return parseAudio2FaceJson(bytes, path, options);
     case Format::Video:
-        throw FileError(path, tr("a video, not a track (probe it with probeVideo)"));
+        throw FileError(path, Text::tr("a video, not a track (probe it with probeVideo)"));
     case Format::TimecodeTable:
-        throw FileError(path, tr("a timecode table (Filename, Timecode), not a track"));
+        throw FileError(path, Text::tr("a timecode table (Filename, Timecode), not a track"));
     case Format::Unknown:
-        throw FileError(path, tr("unrecognised format: expected an OpenFace, Live Link Face, blend-shape CSV, "
+        throw FileError(path, Text::tr("unrecognised format: expected an OpenFace, Live Link Face, blend-shape CSV, "
                                  "EmoTalk .npy, MediaPipe or Audio2Face file"));
     }
-    throw FileError(path, tr("unknown format"));
+    throw FileError(path, Text::tr("unknown format"));
 }
 
 Track readTrack(const QString &path, Format format, const ReadOptions &options)
@@ -189,7 +192,7 @@ Track readTrack(const QString &path, Format format, const ReadOptions &options)
     // One open and one read: the head decides the format, the rest follows for tracks.
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
-        throw FileError(path, tr("cannot open: %1").arg(f.errorString()));
+        throw FileError(path, Text::tr("cannot open: %1").arg(f.errorString()));
     const qint64 size = f.size();
     // Fresh memory costs a page fault per 4 KiB (expensive in VMs): a batch of 1,500 files spent
     // more time faulting than parsing. So each thread reuses one buffer for files up to 64 MiB;
@@ -210,7 +213,7 @@ Track readTrack(const QString &path, Format format, const ReadOptions &options)
         got = rest < 0 ? -1 : got + rest;
     }
     if (got != size)
-        throw FileError(path, tr("read error: %1").arg(f.errorString()));
+        throw FileError(path, Text::tr("read error: %1").arg(f.errorString()));
     if (format == Format::LiveLinkFace)
         return parseLiveLinkFace(bytes, path, options, readLiveLinkTake(path));
     return parseTrack(bytes, path, format, options);

@@ -19,7 +19,10 @@ namespace aubs {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs)
+};
 
 int indexOfCaseless(const QStringList &header, QLatin1String name)
 {
@@ -57,13 +60,13 @@ std::optional<LiveLinkTake> readLiveLinkTake(const QString &csvPath)
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &err);
     if (err.error != QJsonParseError::NoError || !doc.isObject())
-        throw FileError(takePath, tr("not a JSON object: %1 at byte %2").arg(err.errorString()).arg(err.offset));
+        throw FileError(takePath, Text::tr("not a JSON object: %1 at byte %2").arg(err.errorString()).arg(err.offset));
     const QJsonObject o = doc.object();
     LiveLinkTake take;
     take.path = takePath;
     take.fps = o.value(QLatin1String("fps")).toDouble(0.0);
     if (!(take.fps > 0))
-        throw FileError(takePath, tr("expected a positive number 'fps' (the take's timecode rate)"));
+        throw FileError(takePath, Text::tr("expected a positive number 'fps' (the take's timecode rate)"));
     take.frames = o.value(QLatin1String("frames")).toInt(0);
     return take;
 }
@@ -82,7 +85,7 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
     const int tcCol = indexOfCaseless(header, QLatin1String("Timecode"));
     const int countCol = countColumn(header);
     if (tcCol < 0)
-        throw FileError(path, tr("no 'Timecode' column: not a Live Link Face CSV"), headerLine);
+        throw FileError(path, Text::tr("no 'Timecode' column: not a Live Link Face CSV"), headerLine);
     const bool indexColumn = tcCol == 1 && isIndexColumnName(header[0]);
 
     QStringList channelNames = header;
@@ -129,14 +132,14 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
         if (datetimeMode) {
             const auto t = parseDateTimeSeconds(tcField);
             if (!t)
-                csv.fail(tr("expected a date-time YYYY-MM-DD HH:MM:SS.ffffff in column 'Timecode' like the first row, found '%1'")
+                csv.fail(Text::tr("expected a date-time YYYY-MM-DD HH:MM:SS.ffffff in column 'Timecode' like the first row, found '%1'")
                              .arg(fieldText(tcField)),
                          tcCol + 1);
             dateTimes.push_back(*t);
         } else {
             const auto tc = parseTimecode(tcField);
             if (!tc)
-                csv.fail(tr("expected a timecode HH:MM:SS:FF.sss in column 'Timecode', found '%1'").arg(fieldText(tcField)),
+                csv.fail(Text::tr("expected a timecode HH:MM:SS:FF.sss in column 'Timecode', found '%1'").arg(fieldText(tcField)),
                          tcCol + 1);
             timecodes.push_back(*tc);
         }
@@ -146,7 +149,7 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
             int count = -1;
             const auto [end, ec] = std::from_chars(c.data(), c.data() + c.size(), count);
             if (ec != std::errc() || end != c.data() + c.size() || count < 0)
-                csv.fail(tr("expected a non-negative whole number in column '%1', found '%2'").arg(header[countCol], fieldText(c)),
+                csv.fail(Text::tr("expected a non-negative whole number in column '%1', found '%2'").arg(header[countCol], fieldText(c)),
                          countCol + 1);
             if (count == 0) {
                 // Tracking lost: Live Link Face writes the timecode and a count of 0, no values.
@@ -161,15 +164,15 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
         builder.setLastValid(valid);
     }
     if (builder.rows() == 0)
-        throw FileError(path, tr("no data rows after the header"), headerLine + 1);
+        throw FileError(path, Text::tr("no data rows after the header"), headerLine + 1);
 
-    builder.notes << tr("Live Link Face CSV, header '%1'%2").arg(countCol >= 0 ? header[countCol] : tr("without a count column"),
-                                                               indexColumn ? tr(", leading index column skipped") : QString());
+    builder.notes << Text::tr("Live Link Face CSV, header '%1'%2").arg(countCol >= 0 ? header[countCol] : Text::tr("without a count column"),
+                                                               indexColumn ? Text::tr(", leading index column skipped") : QString());
     builder.notes << mappingNotes(columns);
     if (zeroCount)
-        builder.notes << tr("%1 rows with %2 = 0 (tracking lost) marked invalid, values NaN").arg(zeroCount).arg(header[countCol]);
+        builder.notes << Text::tr("%1 rows with %2 = 0 (tracking lost) marked invalid, values NaN").arg(zeroCount).arg(header[countCol]);
     if (missingRows)
-        builder.notes << tr("%1 rows with missing values marked invalid (missing cells are NaN)").arg(missingRows);
+        builder.notes << Text::tr("%1 rows with missing values marked invalid (missing cells are NaN)").arg(missingRows);
 
     std::vector<double> &ts = builder.timestamps();
     double rate = 0.0;
@@ -177,12 +180,12 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
         for (size_t i = 0; i < ts.size(); ++i) {
             ts[i] = dateTimes[i] - dateTimes[0];
             if (i > 0 && ts[i] < ts[i - 1])
-                throw FileError(path, tr("date-time is earlier than the previous row's"), lines[i], tcCol + 1);
+                throw FileError(path, Text::tr("date-time is earlier than the previous row's"), lines[i], tcCol + 1);
         }
         const double measured = builder.rows() > 1 && ts.back() > 0 ? (builder.rows() - 1) / ts.back() : 0.0;
         const double standard = nearStandardRate(measured);
         rate = standard > 0 ? standard : measured;
-        builder.notes << tr("date-time timecodes (the paper's preprocessed layout); measured %1 Hz, nominal %2 Hz")
+        builder.notes << Text::tr("date-time timecodes (the paper's preprocessed layout); measured %1 Hz, nominal %2 Hz")
                              .arg(measured, 0, 'f', 3)
                              .arg(rate);
     } else {
@@ -191,18 +194,18 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
         for (const Timecode &tc : timecodes)
             maxFrame = std::max(maxFrame, tc.frames);
         if (tcRate > 0) {
-            builder.notes << tr("timecode rate %1 fps from %2").arg(tcRate).arg(take->path);
+            builder.notes << Text::tr("timecode rate %1 fps from %2").arg(tcRate).arg(take->path);
             if (maxFrame >= tcRate)
-                throw FileError(path, tr("frame number %1 does not exist at the %2 fps of %3").arg(maxFrame).arg(tcRate).arg(take->path));
+                throw FileError(path, Text::tr("frame number %1 does not exist at the %2 fps of %3").arg(maxFrame).arg(tcRate).arg(take->path));
         } else {
             tcRate = rateAbove(maxFrame);
             if (tcRate <= 0)
-                throw FileError(path, tr("frame number %1 is above any timecode rate (at most 120 fps)").arg(maxFrame), 0, tcCol + 1);
+                throw FileError(path, Text::tr("frame number %1 is above any timecode rate (at most 120 fps)").arg(maxFrame), 0, tcCol + 1);
             const bool spansSecond = timecodes.back().secondOfDay() != timecodes.front().secondOfDay();
-            builder.notes << tr("timecode rate %1 fps inferred from the largest frame number %2 (no take.json)%3")
+            builder.notes << Text::tr("timecode rate %1 fps inferred from the largest frame number %2 (no take.json)%3")
                                  .arg(tcRate)
                                  .arg(maxFrame)
-                                 .arg(spansSecond ? QString() : tr("; uncertain: the take is shorter than one second"));
+                                 .arg(spansSecond ? QString() : Text::tr("; uncertain: the take is shorter than one second"));
         }
         // Seconds since the first row, whole seconds and frames apart so that no precision is
         // lost to the ~50,000 s of time of day; a timecode more than 12 h earlier than the
@@ -223,12 +226,12 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
             ts[i] = t;
             if (i > 0) {
                 if (ts[i] < ts[i - 1] - 0.5 / tcRate)
-                    throw FileError(path, tr("timecode is earlier than the previous row's"), lines[i], tcCol + 1);
+                    throw FileError(path, Text::tr("timecode is earlier than the previous row's"), lines[i], tcCol + 1);
                 ++steps[std::llround((ts[i] - ts[i - 1]) * tcRate)];
             }
         }
         if (wraps)
-            builder.notes << tr("timecode wraps past midnight %1 time(s): continued on the next day").arg(wraps);
+            builder.notes << Text::tr("timecode wraps past midnight %1 time(s): continued on the next day").arg(wraps);
         // The usual step between rows says how many timecode frames one sample takes: 2 for the
         // 30-samples-per-second captures on a 60 fps timecode.
         long long step = 1;
@@ -240,10 +243,10 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
             }
         rate = tcRate / double(step);
         if (step > 1)
-            builder.notes << tr("rows step %1 timecode frames: %2 samples/s on a %3 fps timecode").arg(step).arg(rate).arg(tcRate);
+            builder.notes << Text::tr("rows step %1 timecode frames: %2 samples/s on a %3 fps timecode").arg(step).arg(rate).arg(tcRate);
         if (builder.rows() > 1 && ts.back() > 0)
-            builder.notes << tr("measured rate %1 Hz ((N - 1) / span)").arg((builder.rows() - 1) / ts.back(), 0, 'f', 3);
-        builder.notes << tr("starts at timecode %1").arg(QString::fromLatin1("%1:%2:%3:%4")
+            builder.notes << Text::tr("measured rate %1 Hz ((N - 1) / span)").arg((builder.rows() - 1) / ts.back(), 0, 'f', 3);
+        builder.notes << Text::tr("starts at timecode %1").arg(QString::fromLatin1("%1:%2:%3:%4")
                                                            .arg(timecodes.front().hours, 2, 10, QLatin1Char('0'))
                                                            .arg(timecodes.front().minutes, 2, 10, QLatin1Char('0'))
                                                            .arg(timecodes.front().seconds, 2, 10, QLatin1Char('0'))
@@ -251,7 +254,7 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
     }
     if (options.rateOverrideHz > 0) {
         rate = options.rateOverrideHz;
-        builder.notes << tr("nominal rate %1 Hz given by the caller").arg(rate);
+        builder.notes << Text::tr("nominal rate %1 Hz given by the caller").arg(rate);
     }
     return builder.build(columns.channels, rate, TrackKind::BlendShapes, path, QStringLiteral("livelinkface"));
 }

@@ -13,7 +13,10 @@ namespace aubs {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs)
+};
 
 bool isDataColumn(const QString &name)
 {
@@ -40,7 +43,7 @@ Track parseOpenFace(const QByteArray &bytes, const QString &path, const ReadOpti
     const QStringList header = csv.readHeader();
     const qint64 headerLine = csv.lineNumber();
     if (const auto [a, b] = firstDuplicate(header); a >= 0)
-        throw FileError(path, tr("column '%1' appears twice (columns %2 and %3)").arg(header[a]).arg(a + 1).arg(b + 1),
+        throw FileError(path, Text::tr("column '%1' appears twice (columns %2 and %3)").arg(header[a]).arg(a + 1).arg(b + 1),
                         headerLine, b + 1);
 
     const int timestampCol = int(header.indexOf(QLatin1String("timestamp")));
@@ -49,7 +52,7 @@ Track parseOpenFace(const QByteArray &bytes, const QString &path, const ReadOpti
     const int confidenceCol = int(header.indexOf(QLatin1String("confidence")));
     const int successCol = int(header.indexOf(QLatin1String("success")));
     if (timestampCol < 0 && faceCol < 0)
-        throw FileError(path, tr("no 'timestamp' column (nor 'face' of single-image output): not an OpenFace CSV"), headerLine);
+        throw FileError(path, Text::tr("no 'timestamp' column (nor 'face' of single-image output): not an OpenFace CSV"), headerLine);
 
     // Every numeric column is a channel except the frame bookkeeping; AU columns get canonical
     // names, the others keep OpenFace's (gaze_0_x, pose_Rx, x_0, p_scale ...).
@@ -70,7 +73,7 @@ Track parseOpenFace(const QByteArray &bytes, const QString &path, const ReadOpti
         const auto au = names::actionUnit(h);
         if (au) {
             if (const auto first = auColumnOf.constFind(*au); first != auColumnOf.constEnd())
-                throw FileError(path, tr("columns '%1' and '%2' are the same action unit").arg(header[*first], h),
+                throw FileError(path, Text::tr("columns '%1' and '%2' are the same action unit").arg(header[*first], h),
                                 headerLine, i + 1);
             auColumnOf.insert(*au, i);
             ++auColumns;
@@ -94,7 +97,7 @@ Track parseOpenFace(const QByteArray &bytes, const QString &path, const ReadOpti
     TrackBuilder builder(plan.outputs, rowsBound);
     const bool singleImage = timestampCol < 0;
     if (singleImage)
-        builder.notes << tr("single-image output: one row per detected face, no timestamps");
+        builder.notes << Text::tr("single-image output: one row per detected face, no timestamps");
     // The text fields come back in header order: timestamp / face_id / face, whichever exist.
     std::vector<int> textCols;
     for (int i = 0; i < header.size(); ++i)
@@ -126,7 +129,7 @@ Track parseOpenFace(const QByteArray &bytes, const QString &path, const ReadOpti
         if (!singleImage) {
             const double t = csv.parseDoubleField(row.text[size_t(tsText)], header[timestampCol], timestampCol + 1);
             if (t < lastTime)
-                csv.fail(tr("timestamp %1 s is earlier than the previous row's %2 s").arg(t).arg(lastTime), timestampCol + 1);
+                csv.fail(Text::tr("timestamp %1 s is earlier than the previous row's %2 s").arg(t).arg(lastTime), timestampCol + 1);
             lastTime = t;
             builder.timestamps().back() = t;
         }
@@ -142,37 +145,37 @@ Track parseOpenFace(const QByteArray &bytes, const QString &path, const ReadOpti
         builder.setLastValid(valid);
     }
     if (builder.rows() == 0)
-        throw FileError(path, tr("no data rows after the header"), headerLine + 1);
+        throw FileError(path, Text::tr("no data rows after the header"), headerLine + 1);
 
     QStringList variant;
-    variant << (csv.data().contains(", ") ? tr("', ' separator") : tr("',' separator"));
+    variant << (csv.data().contains(", ") ? Text::tr("', ' separator") : Text::tr("',' separator"));
     if (!singleImage) {
         const bool hasGazeAngle = header.contains(QLatin1String("gaze_angle_x"));
-        variant << (faceIdCol < 0 && !hasGazeAngle ? tr("2018 header (no face_id, no gaze_angle)") : tr("current header"));
+        variant << (faceIdCol < 0 && !hasGazeAngle ? Text::tr("2018 header (no face_id, no gaze_angle)") : Text::tr("current header"));
     }
-    builder.notes << tr("OpenFace CSV, %1; %2 AU columns, %3 channels").arg(variant.join(QLatin1String(", "))).arg(auColumns).arg(plan.outputs);
+    builder.notes << Text::tr("OpenFace CSV, %1; %2 AU columns, %3 channels").arg(variant.join(QLatin1String(", "))).arg(auColumns).arg(plan.outputs);
     if (skippedChannels)
-        builder.notes << tr("only the channels asked for were read: %1 columns skipped").arg(skippedChannels);
+        builder.notes << Text::tr("only the channels asked for were read: %1 columns skipped").arg(skippedChannels);
     if (failed)
-        builder.notes << tr("%1 samples with success = 0 marked invalid (values kept)").arg(failed);
+        builder.notes << Text::tr("%1 samples with success = 0 marked invalid (values kept)").arg(failed);
     if (lowConfidence)
-        builder.notes << tr("%1 samples with confidence below %2 marked invalid (values kept)").arg(lowConfidence).arg(options.minConfidence);
+        builder.notes << Text::tr("%1 samples with confidence below %2 marked invalid (values kept)").arg(lowConfidence).arg(options.minConfidence);
     if (missingRows)
-        builder.notes << tr("%1 samples with empty or nan cells marked invalid (NaN)").arg(missingRows);
+        builder.notes << Text::tr("%1 samples with empty or nan cells marked invalid (NaN)").arg(missingRows);
     if (otherFaces)
-        builder.notes << tr("%1 rows of other faces than face_id %2 skipped").arg(otherFaces).arg(QString::fromUtf8(firstFaceId.data(), qsizetype(firstFaceId.size())));
+        builder.notes << Text::tr("%1 rows of other faces than face_id %2 skipped").arg(otherFaces).arg(QString::fromUtf8(firstFaceId.data(), qsizetype(firstFaceId.size())));
 
     double rate = 0.0;
     const auto &ts = builder.timestamps();
     if (options.rateOverrideHz > 0) {
         rate = options.rateOverrideHz;
-        builder.notes << tr("nominal rate %1 Hz given by the caller").arg(rate);
+        builder.notes << Text::tr("nominal rate %1 Hz given by the caller").arg(rate);
     } else if (ts.size() >= 2 && ts.back() > ts.front()) {
         // OpenFace writes no rate; the paper's "average frame rate" is (N - 1) / span.
         rate = double(ts.size() - 1) / (ts.back() - ts.front());
-        builder.notes << tr("nominal rate %1 Hz measured from the timestamps as (N - 1) / span").arg(rate, 0, 'f', 3);
+        builder.notes << Text::tr("nominal rate %1 Hz measured from the timestamps as (N - 1) / span").arg(rate, 0, 'f', 3);
         if (rate > 240)
-            builder.notes << tr("a rate above any face camera's: the timestamps may count frames of an image sequence, not seconds");
+            builder.notes << Text::tr("a rate above any face camera's: the timestamps may count frames of an image sequence, not seconds");
     }
     return builder.build(channels, rate, TrackKind::ActionUnits, path, QStringLiteral("openface"));
 }

@@ -17,10 +17,10 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::metrics", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::metrics)
+};
 
 QJsonValue number(double v)
 {
@@ -272,7 +272,7 @@ MetricsResult fromJson(const QJsonObject &root, const QString &path)
 {
     if (root.value(QStringLiteral("tool")).toString() != QLatin1String("aubs metrics") ||
         !root.value(QStringLiteral("recordings")).isArray())
-        throw FileError(path, tr("not an `aubs metrics --json` output (expected \"tool\": \"aubs metrics\" and a \"recordings\" array)"));
+        throw FileError(path, Text::tr("not an `aubs metrics --json` output (expected \"tool\": \"aubs metrics\" and a \"recordings\" array)"));
     MetricsResult r;
     r.settings = root.value(QStringLiteral("settings")).toObject();
     r.predictionSets = stringsFrom(root.value(QStringLiteral("prediction_sets")));
@@ -282,7 +282,7 @@ MetricsResult fromJson(const QJsonObject &root, const QString &path)
         RecordingMetrics m;
         m.key.text = o.value(QStringLiteral("key")).toString();
         if (m.key.text.isEmpty())
-            throw FileError(path, tr("recordings[%1] has no \"key\"").arg(i));
+            throw FileError(path, Text::tr("recordings[%1] has no \"key\"").arg(i));
         m.key.participant = o.value(QStringLiteral("participant")).toString();
         m.key.volume = o.value(QStringLiteral("volume")).toString();
         m.key.script = o.value(QStringLiteral("script")).toString();
@@ -339,26 +339,26 @@ MetricsResult fromCsv(const QByteArray &text, const QString &path)
 {
     const QStringList lines = QString::fromUtf8(text).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
     if (lines.isEmpty())
-        throw FileError(path, tr("empty file; expected the CSV header of `aubs metrics --out FILE.csv`"), 1);
+        throw FileError(path, Text::tr("empty file; expected the CSV header of `aubs metrics --out FILE.csv`"), 1);
     const QStringList header = splitCsvLine(lines[0].trimmed());
     std::vector<int> col;
     for (const QString &c : csvColumns()) {
         const int i = int(header.indexOf(c));
         if (i < 0)
-            throw FileError(path, tr("missing column '%1' (expected the header of `aubs metrics --out FILE.csv`)").arg(c), 1);
+            throw FileError(path, Text::tr("missing column '%1' (expected the header of `aubs metrics --out FILE.csv`)").arg(c), 1);
         col.push_back(i);
     }
     MetricsResult r;
     for (int ln = 1; ln < lines.size(); ++ln) {
         const QStringList f = splitCsvLine(lines[ln].trimmed());
         if (f.size() < header.size())
-            throw FileError(path, tr("%1 fields, expected %2").arg(f.size()).arg(header.size()), ln + 1);
+            throw FileError(path, Text::tr("%1 fields, expected %2").arg(f.size()).arg(header.size()), ln + 1);
         auto at = [&](int k) { return f[col[size_t(k)]]; };
         auto integer = [&](int k) {
             bool ok = false;
             const int v = at(k).toInt(&ok);
             if (!ok)
-                throw FileError(path, tr("'%1' is not a whole number (column %2)").arg(at(k), csvColumns()[k]), ln + 1, col[size_t(k)] + 1);
+                throw FileError(path, Text::tr("'%1' is not a whole number (column %2)").arg(at(k), csvColumns()[k]), ln + 1, col[size_t(k)] + 1);
             return v;
         };
         RecordingMetrics m;
@@ -373,7 +373,7 @@ MetricsResult fromCsv(const QByteArray &text, const QString &path)
             bool ok = true;
             const double d = v.isEmpty() ? kNaN : v.toDouble(&ok);
             if (!ok)
-                throw FileError(path, tr("'%1' is not a number (column %2)").arg(v, csvColumns()[9 + int(k)]), ln + 1, col[9 + k] + 1);
+                throw FileError(path, Text::tr("'%1' is not a number (column %2)").arg(v, csvColumns()[9 + int(k)]), ln + 1, col[9 + k] + 1);
             setMetricValue(m.overall, kRecordingMetrics[k], d);
         }
         m.overall.pearson = kNaN;
@@ -403,12 +403,12 @@ void writeResultFile(const QString &path, const MetricsResult &result, const std
 {
     QFile f(path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate))
-        throw FileError(path, tr("cannot write: %1").arg(f.errorString()));
+        throw FileError(path, Text::tr("cannot write: %1").arg(f.errorString()));
     const QByteArray data = path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)
                                 ? QJsonDocument(toJson(result, summaries, withShapes)).toJson(QJsonDocument::Indented)
                                 : toCsv(result).toUtf8();
     if (f.write(data) != data.size())
-        throw FileError(path, tr("cannot write: %1").arg(f.errorString()));
+        throw FileError(path, Text::tr("cannot write: %1").arg(f.errorString()));
 }
 
 QString formatTable(const MetricsResult &result, const std::vector<SetSummary> &summaries)
@@ -422,13 +422,13 @@ QString formatTable(const MetricsResult &result, const std::vector<SetSummary> &
     auto header = [&](const QString &first) {
         QString h = QStringLiteral("%1 ").arg(first, -keyWidth);
         if (several)
-            h += QStringLiteral("%1 ").arg(tr("prediction"), -16);
-        h += QStringLiteral("%1").arg(tr("frames"), 7);
+            h += QStringLiteral("%1 ").arg(Text::tr("prediction"), -16);
+        h += QStringLiteral("%1").arg(Text::tr("frames"), 7);
         for (Metric m : kRecordingMetrics)
             h += QStringLiteral(" %1").arg(metricLabel(m), 9);
         return h + QLatin1Char('\n');
     };
-    out += header(tr("key"));
+    out += header(Text::tr("key"));
     for (const RecordingMetrics &m : result.recordings) {
         QString line = QStringLiteral("%1 ").arg(m.key.text, -keyWidth);
         if (several)
@@ -439,7 +439,7 @@ QString formatTable(const MetricsResult &result, const std::vector<SetSummary> &
         out += line + QLatin1Char('\n');
     }
     for (const SetSummary &s : summaries) {
-        QString line = QStringLiteral("%1 ").arg(tr("mean (%1 recordings)").arg(s.all.recordings), -keyWidth);
+        QString line = QStringLiteral("%1 ").arg(Text::tr("mean (%1 recordings)").arg(s.all.recordings), -keyWidth);
         if (several)
             line += QStringLiteral("%1 ").arg(s.predictionSet.left(16), -16);
         line += QStringLiteral("%1").arg(s.all.frames, 7);
@@ -449,7 +449,7 @@ QString formatTable(const MetricsResult &result, const std::vector<SetSummary> &
     }
     const std::vector<LabelSummary> labels = summariseByLabel(result.recordings);
     if (!labels.empty()) {
-        out += QLatin1Char('\n') + header(tr("label (recordings)"));
+        out += QLatin1Char('\n') + header(Text::tr("label (recordings)"));
         for (const LabelSummary &l : labels) {
             QString line = QStringLiteral("%1 ").arg(QStringLiteral("%1 (%2)").arg(l.label).arg(l.recordings), -keyWidth);
             if (several)
@@ -467,14 +467,14 @@ MetricsResult readResultFile(const QString &path)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
-        throw FileError(path, tr("cannot open: %1").arg(f.errorString()));
+        throw FileError(path, Text::tr("cannot open: %1").arg(f.errorString()));
     const QByteArray data = f.readAll();
     const QByteArray head = data.trimmed().left(1);
     if (head == "{") {
         QJsonParseError err;
         const QJsonDocument doc = QJsonDocument::fromJson(data, &err);
         if (err.error != QJsonParseError::NoError)
-            throw FileError(path, tr("invalid JSON at byte %1: %2").arg(err.offset).arg(err.errorString()));
+            throw FileError(path, Text::tr("invalid JSON at byte %1: %2").arg(err.offset).arg(err.errorString()));
         return fromJson(doc.object(), path);
     }
     return fromCsv(data, path);
@@ -495,13 +495,13 @@ MetricsResult mergeResults(const std::vector<MetricsResult> &parts, const QStrin
     for (size_t i = 0; i < parts.size(); ++i) {
         const MetricsResult &p = parts[i];
         if (p.settings != out.settings)
-            throw FileError(paths.value(int(i)), tr("was computed with other settings than %1; shards must share every option").arg(paths.value(0)));
+            throw FileError(paths.value(int(i)), Text::tr("was computed with other settings than %1; shards must share every option").arg(paths.value(0)));
         addUnique(out.predictionSets, p.predictionSets);
         out.unpairedPredictions.resize(size_t(out.predictionSets.size()));
         for (const RecordingMetrics &m : p.recordings) {
             const QString id = m.key.text + QLatin1Char('\x1f') + m.predictionSet;
             if (seen.contains(id))
-                throw FileError(paths.value(int(i)), tr("recording %1 (%2) is also in another input; were the same shard's outputs given twice?").arg(m.key.text, m.predictionSet));
+                throw FileError(paths.value(int(i)), Text::tr("recording %1 (%2) is also in another input; were the same shard's outputs given twice?").arg(m.key.text, m.predictionSet));
             seen.insert(id);
             out.recordings.push_back(m);
         }

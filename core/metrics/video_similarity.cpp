@@ -13,10 +13,10 @@ namespace aubs::metrics {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::metrics", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::metrics)
+};
 
 // skimage filters with scipy.ndimage's "reflect" mode, which is OpenCV's BORDER_REFLECT.
 cv::Mat windowMean(const cv::Mat &m, SsimWindow w)
@@ -109,15 +109,16 @@ namespace {
 
 // FFmpeg first: it reads every container the studio meets, and other backends (GStreamer) print
 // warnings of their own for files they cannot parse.
+// The context is spelled out: lupdate does not look up Text from a second anonymous namespace.
 cv::VideoCapture openVideo(const QString &path)
 {
     if (!QFileInfo(path).isFile())
-        throw FileError(path, tr("no such file"));
+        throw FileError(path, QCoreApplication::translate("aubs::metrics", "no such file"));
     cv::VideoCapture v(path.toStdString(), cv::CAP_FFMPEG);
     if (!v.isOpened())
         v.open(path.toStdString(), cv::CAP_ANY);
     if (!v.isOpened())
-        throw FileError(path, tr("cannot be opened as a video"));
+        throw FileError(path, QCoreApplication::translate("aubs::metrics", "cannot be opened as a video"));
     return v;
 }
 
@@ -146,7 +147,7 @@ VideoComparison compareVideos(const QString &pathA, const QString &pathB, const 
         if (!a.read(fa) || !b.read(fb))
             break;  // the shorter video ends the comparison, as in the notebook
         if (fa.size() != fb.size())
-            throw FileError(pathB, tr("frame %1 is %2x%3 but %4's is %5x%6; render both at one size")
+            throw FileError(pathB, Text::tr("frame %1 is %2x%3 but %4's is %5x%6; render both at one size")
                                        .arg(i).arg(fb.cols).arg(fb.rows).arg(pathA).arg(fa.cols).arg(fa.rows));
         out.width = fa.cols;
         out.height = fa.rows;
@@ -184,7 +185,7 @@ VideoComparison compareVideos(const QString &pathA, const QString &pathB, const 
                 writer.open(o.differenceVideoPath.toStdString(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
                             out.fps > 0 ? out.fps : 30.0, fa.size());
                 if (!writer.isOpened())
-                    throw FileError(o.differenceVideoPath, tr("cannot be written as an MPEG-4 video"));
+                    throw FileError(o.differenceVideoPath, Text::tr("cannot be written as an MPEG-4 video"));
             }
             writer.write(boxed);
         }

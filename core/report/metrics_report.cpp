@@ -23,10 +23,10 @@ using namespace aubs::metrics;
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::report", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::report)
+};
 
 QString fmt(double v, int decimals = 4)
 {
@@ -63,44 +63,44 @@ QString typicalRecording(const MetricsRun &run)
 
 void summarySection(ReportDocument &doc, const MetricsRun &run, const MetricsRequest &request)
 {
-    doc.heading(tr("Summary"));
+    doc.heading(Text::tr("Summary"));
     ReportTable t;
-    t.header = {tr("Prediction set"), tr("Average"), tr("Recordings"), tr("Frames")};
+    t.header = {Text::tr("Prediction set"), Text::tr("Average"), Text::tr("Recordings"), Text::tr("Frames")};
     for (Metric m : kRecordingMetrics)
         t.header << metricLabel(m);
     t.numeric = {false, false, true, true, true, true, true, true, true, true};
     for (const SetSummary &s : run.summaries) {
-        QStringList row = {s.predictionSet, tr("paper (per recording)"), QString::number(s.all.recordings), QString::number(s.all.frames)};
+        QStringList row = {s.predictionSet, Text::tr("paper (per recording)"), QString::number(s.all.recordings), QString::number(s.all.frames)};
         for (Metric m : kRecordingMetrics)
             row << withInterval(metricValue(s.all.mean, m), metricValue(s.all.ciLow, m), metricValue(s.all.ciHigh, m));
         t.rows.push_back(row);
-        QStringList fw = {s.predictionSet, tr("frame-weighted"), QString(), QString()};
+        QStringList fw = {s.predictionSet, Text::tr("frame-weighted"), QString(), QString()};
         for (Metric m : kRecordingMetrics)
             fw << fmt(metricValue(s.all.frameWeighted, m));
         t.rows.push_back(fw);
     }
-    t.caption = tr("Paper average: the mean over recordings, each counting once, as the paper reports it; brackets: %1% "
+    t.caption = Text::tr("Paper average: the mean over recordings, each counting once, as the paper reports it; brackets: %1% "
                    "bootstrap interval over recordings (%2 resamples, seed %3). Frame-weighted: each recording weighs by its frames.")
                     .arg(request.bootstrap.level * 100)
                     .arg(request.bootstrap.resamples)
                     .arg(request.bootstrap.seed);
     doc.table(t);
-    doc.paragraph(tr("Per recording, over the flattened frames × 52 values: RMSE = sqrt(mean((p − t)²) + 1e-7) (the paper's RMSELoss), "
+    doc.paragraph(Text::tr("Per recording, over the flattened frames × 52 values: RMSE = sqrt(mean((p − t)²) + 1e-7) (the paper's RMSELoss), "
                      "MAE = mean |p − t|, R² = 1 − Σ(t − p)² / Σ(t − mean t)² (torchmetrics R2Score on the flat vector, one pooled value), "
                      "cosine similarity of the flat vectors; activation precision = #(p and t active) / #(p active), recall = "
                      "#(p and t active) / #(t active), %1. Frames compared in %2 mode: %3.")
                       .arg(request.options.activation.threshold > 0
-                               ? tr("active meaning above %1").arg(request.options.activation.threshold)
-                               : tr("active meaning not exactly zero, as the paper"))
+                               ? Text::tr("active meaning above %1").arg(request.options.activation.threshold)
+                               : Text::tr("active meaning not exactly zero, as the paper"))
                       .arg(modeName(request.options.align.mode))
                       .arg(request.options.align.mode == CompareMode::Paper
-                               ? tr("by index, truncated to the shorter stream, as the paper")
-                               : tr("predictions interpolated linearly at ground-truth timestamps")));
+                               ? Text::tr("by index, truncated to the shorter stream, as the paper")
+                               : Text::tr("predictions interpolated linearly at ground-truth timestamps")));
 }
 
 void shapeSection(ReportDocument &doc, const MetricsRun &run)
 {
-    doc.heading(tr("Per blend shape"));
+    doc.heading(Text::tr("Per blend shape"));
     const QStringList order = vocab::arkitLiveLinkOrder();
     std::vector<std::vector<ChannelScores>> perSet;
     for (const SetSummary &s : run.summaries)
@@ -125,17 +125,17 @@ void shapeSection(ReportDocument &doc, const MetricsRun &run)
             c.series.push_back({run.summaries[s].predictionSet, seriesColour(int(s)), values(s, get)});
         return barChartSvg(c);
     };
-    doc.figureRow({{chart(tr("RMSE per blend shape"), tr("RMSE (lower is better)"), [](const Scores &s) { return s.rmse; }, std::nullopt, std::nullopt),
-                    tr("Mean over recordings of each shape's RMSE (its frames only).")},
-                   {chart(tr("R² per blend shape"), tr("R² (higher is better; clipped at −1)"), [](const Scores &s) { return s.r2; }, -1.0, 1.0),
-                    tr("Shapes the ground truth never moves have no R² (no bar).")},
-                   {chart(tr("Activation recall per blend shape"), tr("recall"), [](const Scores &s) { return s.recall; }, 0.0, 1.0),
-                    tr("Share of the ground truth's active frames the prediction also activates.")}});
+    doc.figureRow({{chart(Text::tr("RMSE per blend shape"), Text::tr("RMSE (lower is better)"), [](const Scores &s) { return s.rmse; }, std::nullopt, std::nullopt),
+                    Text::tr("Mean over recordings of each shape's RMSE (its frames only).")},
+                   {chart(Text::tr("R² per blend shape"), Text::tr("R² (higher is better; clipped at −1)"), [](const Scores &s) { return s.r2; }, -1.0, 1.0),
+                    Text::tr("Shapes the ground truth never moves have no R² (no bar).")},
+                   {chart(Text::tr("Activation recall per blend shape"), Text::tr("recall"), [](const Scores &s) { return s.recall; }, 0.0, 1.0),
+                    Text::tr("Share of the ground truth's active frames the prediction also activates.")}});
     ReportTable t;
-    t.header = {tr("Blend shape"), tr("Region")};
+    t.header = {Text::tr("Blend shape"), Text::tr("Region")};
     if (perSet.size() > 1)
-        t.header.prepend(tr("Prediction set"));
-    t.header << tr("RMSE") << tr("MAE") << tr("R²") << tr("Pearson r") << tr("Precision") << tr("Recall");
+        t.header.prepend(Text::tr("Prediction set"));
+    t.header << Text::tr("RMSE") << Text::tr("MAE") << Text::tr("R²") << Text::tr("Pearson r") << Text::tr("Precision") << Text::tr("Recall");
     t.numeric.assign(size_t(t.header.size()), true);
     t.numeric[0] = t.numeric[1] = false;
     if (perSet.size() > 1)
@@ -149,7 +149,7 @@ void shapeSection(ReportDocument &doc, const MetricsRun &run)
                 << fmt(c.scores.precision, 3) << fmt(c.scores.recall, 3);
             t.rows.push_back(row);
         }
-    t.caption = tr("Means over recordings of the per-shape scores; – where undefined (a shape that never moves or never activates).");
+    t.caption = Text::tr("Means over recordings of the per-shape scores; – where undefined (a shape that never moves or never activates).");
     t.collapsed = true;
     doc.table(t);
 }
@@ -180,31 +180,31 @@ void recordingSection(ReportDocument &doc, const MetricsRequest &request, const 
             rows.push_back(&m);
     if (rows.empty()) {
         if (!o.recordingKey.isEmpty())
-            throw FileError(o.recordingKey, tr("no compared recording has this key"));
+            throw FileError(o.recordingKey, Text::tr("no compared recording has this key"));
         return;
     }
-    doc.heading(tr("Recording %1").arg(shown));
+    doc.heading(Text::tr("Recording %1").arg(shown));
     const Track gt = readTrack(rows.front()->groundTruthPath);
     std::vector<AlignedPair> aligned;
     for (const RecordingMetrics *m : rows)
         aligned.push_back(align(gt, readTrack(m->predictionPath), request.options.align));
     QStringList lines;
     for (const RecordingMetrics *m : rows)
-        lines << tr("%1: RMSE %2, R² %3, precision %4, recall %5 over %6 frames")
+        lines << Text::tr("%1: RMSE %2, R² %3, precision %4, recall %5 over %6 frames")
                      .arg(m->predictionSet, fmt(m->overall.rmse), fmt(m->overall.r2, 3), fmt(m->overall.precision, 3),
                           fmt(m->overall.recall, 3))
                      .arg(m->frames);
-    doc.paragraph(tr("%1. %2.")
-                      .arg(o.recordingKey.isEmpty() ? tr("The recording with the median RMSE of %1 (a typical take)").arg(rows.front()->predictionSet)
-                                                    : tr("The recording asked for"),
+    doc.paragraph(Text::tr("%1. %2.")
+                      .arg(o.recordingKey.isEmpty() ? Text::tr("The recording with the median RMSE of %1 (a typical take)").arg(rows.front()->predictionSet)
+                                                    : Text::tr("The recording asked for"),
                            lines.join(QStringLiteral("; "))));
     const QStringList shapes = o.shapes.isEmpty() ? mostMovingShapes(aligned.front(), 4) : o.shapes;
     std::vector<ReportFigure> curves;
     for (const QString &shape : shapes) {
         LineChart c;
         c.title = shape;
-        c.xLabel = tr("time (s, ground-truth clock)");
-        c.yLabel = tr("weight");
+        c.xLabel = Text::tr("time (s, ground-truth clock)");
+        c.yLabel = Text::tr("weight");
         c.width = 560;
         c.height = 220;
         bool first = true;
@@ -215,7 +215,7 @@ void recordingSection(ReportDocument &doc, const MetricsRequest &request, const 
             const std::vector<double> x = aligned[s].times;
             if (first) {
                 const auto g = aligned[s].groundTruth.col(col);
-                c.series.push_back({tr("ground truth"), kGroundTruthColour, x, std::vector<double>(g.data(), g.data() + g.size())});
+                c.series.push_back({Text::tr("ground truth"), kGroundTruthColour, x, std::vector<double>(g.data(), g.data() + g.size())});
                 first = false;
             }
             const auto p = aligned[s].prediction.col(col);
@@ -225,26 +225,26 @@ void recordingSection(ReportDocument &doc, const MetricsRequest &request, const 
             curves.push_back({lineChartSvg(c), QString()});
     }
     doc.figureRow(curves);
-    doc.paragraph(tr("Shapes shown: %1 (%2).").arg(shapes.join(QStringLiteral(", ")),
-                                                      o.shapes.isEmpty() ? tr("the four the ground truth moves most") : tr("as asked")));
+    doc.paragraph(Text::tr("Shapes shown: %1 (%2).").arg(shapes.join(QStringLiteral(", ")),
+                                                      o.shapes.isEmpty() ? Text::tr("the four the ground truth moves most") : Text::tr("as asked")));
     const AlignedPair &a = aligned.front();
     Heatmap h;
-    h.title = tr("Absolute error |prediction − ground truth| of %1, every blend shape over time").arg(rows.front()->predictionSet);
+    h.title = Text::tr("Absolute error |prediction − ground truth| of %1, every blend shape over time").arg(rows.front()->predictionSet);
     h.rows = a.channels;
     h.values = (a.prediction - a.groundTruth).cwiseAbs().transpose();
     h.xStart = a.times.empty() ? 0 : a.times.front();
     h.xEnd = a.times.empty() ? 1 : a.times.back();
-    h.xLabel = tr("time (s)");
-    h.valueLabel = tr("|error|");
-    doc.figure(heatmapSvg(h), tr("Rows in Live Link Face order (eyes, jaw, mouth, brows, cheeks, nose, tongue); colour scale to the largest error."));
+    h.xLabel = Text::tr("time (s)");
+    h.valueLabel = Text::tr("|error|");
+    doc.figure(heatmapSvg(h), Text::tr("Rows in Live Link Face order (eyes, jaw, mouth, brows, cheeks, nose, tongue); colour scale to the largest error."));
 }
 
 void recordingsTable(ReportDocument &doc, const MetricsRun &run)
 {
-    doc.heading(tr("Recordings"));
+    doc.heading(Text::tr("Recordings"));
     ReportTable t;
     // The key already names participant, volume and script; the group tables below split by them.
-    t.header = {tr("Key"), tr("Prediction set"), tr("Frames")};
+    t.header = {Text::tr("Key"), Text::tr("Prediction set"), Text::tr("Frames")};
     for (Metric m : kRecordingMetrics)
         t.header << metricLabel(m);
     t.numeric = {false, false, true, true, true, true, true, true, true};
@@ -259,7 +259,7 @@ void recordingsTable(ReportDocument &doc, const MetricsRun &run)
 
     for (const char *by : {"volume", "participant", "script"}) {
         ReportTable g;
-        g.header = {tr("Prediction set"), QString::fromLatin1(by), tr("Recordings"), tr("Frames")};
+        g.header = {Text::tr("Prediction set"), QString::fromLatin1(by), Text::tr("Recordings"), Text::tr("Frames")};
         for (Metric m : kRecordingMetrics)
             g.header << metricLabel(m);
         g.numeric = {false, false, true, true, true, true, true, true, true, true};
@@ -273,7 +273,7 @@ void recordingsTable(ReportDocument &doc, const MetricsRun &run)
                 }
         if (g.rows.empty())
             continue;
-        doc.heading(tr("By %1").arg(QString::fromLatin1(by)), 3);
+        doc.heading(Text::tr("By %1").arg(QString::fromLatin1(by)), 3);
         g.collapsed = g.rows.size() > 16;
         doc.table(g);
     }
@@ -284,14 +284,14 @@ void labelSection(ReportDocument &doc, const MetricsRun &run)
 {
     if (run.labels.empty())
         return;
-    doc.heading(tr("Per annotation label"));
+    doc.heading(Text::tr("Per annotation label"));
     QStringList labels;
     for (const LabelSummary &l : run.labels)
         if (!labels.contains(l.label))
             labels << l.label;
     BarChart c;
-    c.title = tr("RMSE per label");
-    c.valueLabel = tr("RMSE (lower is better)");
+    c.title = Text::tr("RMSE per label");
+    c.valueLabel = Text::tr("RMSE (lower is better)");
     c.categories = labels;
     c.width = 560;
     for (size_t s = 0; s < run.summaries.size(); ++s) {
@@ -301,9 +301,9 @@ void labelSection(ReportDocument &doc, const MetricsRun &run)
                 v[size_t(labels.indexOf(l.label))] = l.mean.rmse;
         c.series.push_back({run.summaries[s].predictionSet, seriesColour(int(s)), v});
     }
-    doc.figure(barChartSvg(c), tr("Mean over the recordings that have the label of the RMSE over that label's frames."));
+    doc.figure(barChartSvg(c), Text::tr("Mean over the recordings that have the label of the RMSE over that label's frames."));
     ReportTable t;
-    t.header = {tr("Label"), tr("Prediction set"), tr("Recordings"), tr("Frames")};
+    t.header = {Text::tr("Label"), Text::tr("Prediction set"), Text::tr("Recordings"), Text::tr("Frames")};
     for (Metric m : kRecordingMetrics)
         t.header << metricLabel(m);
     t.numeric = {false, false, true, true, true, true, true, true, true, true};
@@ -313,7 +313,7 @@ void labelSection(ReportDocument &doc, const MetricsRun &run)
             row << fmt(metricValue(l.mean, m), m == Metric::Rmse || m == Metric::Mae ? 4 : 3);
         t.rows.push_back(row);
     }
-    t.caption = tr("Each label's frames scored on their own (pooled over its intervals within a recording), then "
+    t.caption = Text::tr("Each label's frames scored on their own (pooled over its intervals within a recording), then "
                    "averaged over recordings as the paper does.");
     doc.table(t);
 }
@@ -322,7 +322,7 @@ void lagSection(ReportDocument &doc, const ReportOptions &o)
 {
     if (o.lag.empty())
         return;
-    doc.heading(tr("Lag between OpenFace and ARKit"));
+    doc.heading(Text::tr("Lag between OpenFace and ARKit"));
     std::vector<double> lags, delays, corrs;
     for (const LagRow &r : o.lag) {
         lags.push_back(r.maxLag);
@@ -337,13 +337,13 @@ void lagSection(ReportDocument &doc, const ReportOptions &o)
         return std::array<double, 4>{sum / double(v.size()), v[v.size() / 2], v.front(), v.back()};
     };
     ReportTable t;
-    t.header = {tr("Quantity"), tr("Mean"), tr("Median"), tr("Min"), tr("Max")};
+    t.header = {Text::tr("Quantity"), Text::tr("Mean"), Text::tr("Median"), Text::tr("Min"), Text::tr("Max")};
     t.numeric = {false, true, true, true, true};
     const auto l = stats(lags), d = stats(delays), c = stats(corrs);
-    t.rows.push_back({tr("max_lag (frames)"), fmt(l[0], 1), fmt(l[1], 0), fmt(l[2], 0), fmt(l[3], 0)});
-    t.rows.push_back({tr("delay (s; the paper's delay_ms column)"), fmt(d[0], 3), fmt(d[1], 3), fmt(d[2], 3), fmt(d[3], 3)});
-    t.rows.push_back({tr("max_corr"), fmt(c[0], 3), fmt(c[1], 3), fmt(c[2], 3), fmt(c[3], 3)});
-    t.caption = tr("%1 recordings from %2: lag of AU26_r against JawOpen by cross-correlation (au_bs_lagMeasure). "
+    t.rows.push_back({Text::tr("max_lag (frames)"), fmt(l[0], 1), fmt(l[1], 0), fmt(l[2], 0), fmt(l[3], 0)});
+    t.rows.push_back({Text::tr("delay (s; the paper's delay_ms column)"), fmt(d[0], 3), fmt(d[1], 3), fmt(d[2], 3), fmt(d[3], 3)});
+    t.rows.push_back({Text::tr("max_corr"), fmt(c[0], 3), fmt(c[1], 3), fmt(c[2], 3), fmt(c[3], 3)});
+    t.caption = Text::tr("%1 recordings from %2: lag of AU26_r against JawOpen by cross-correlation (au_bs_lagMeasure). "
                    "Negative max_lag: the ARKit stream starts later.")
                     .arg(o.lag.size())
                     .arg(o.lagSource);
@@ -352,12 +352,12 @@ void lagSection(ReportDocument &doc, const ReportOptions &o)
     for (double x : lags)
         ++histogram[int(x)];
     BarChart h;
-    h.title = tr("Recordings per lag");
-    h.valueLabel = tr("recordings");
+    h.title = Text::tr("Recordings per lag");
+    h.valueLabel = Text::tr("recordings");
     h.width = 520;
-    BarSeries s{tr("recordings"), seriesColour(0), {}};
+    BarSeries s{Text::tr("recordings"), seriesColour(0), {}};
     for (const auto &[lag, count] : histogram) {
-        h.categories << tr("%1 frames").arg(lag);
+        h.categories << Text::tr("%1 frames").arg(lag);
         s.values.push_back(count);
     }
     h.series.push_back(s);
@@ -368,21 +368,21 @@ void agreementSection(ReportDocument &doc, const ReportOptions &o)
 {
     if (o.agreements.empty())
         return;
-    doc.heading(tr("Coding agreement"));
+    doc.heading(Text::tr("Coding agreement"));
     for (const auto &[source, r] : o.agreements) {
         ReportTable t;
-        t.header = {tr("AU / label"), tr("kappa"), tr("precision"), tr("recall"), tr("F1"), tr("events (reference / other)"),
-                    tr("matched"), tr("mean |onset| s"), tr("mean |offset| s")};
+        t.header = {Text::tr("AU / label"), Text::tr("kappa"), Text::tr("precision"), Text::tr("recall"), Text::tr("F1"), Text::tr("events (reference / other)"),
+                    Text::tr("matched"), Text::tr("mean |onset| s"), Text::tr("mean |offset| s")};
         t.numeric = {false, true, true, true, true, true, true, true, true};
         for (const annotation::LabelAgreement &l : r.labels)
             t.rows.push_back({l.label, fmt(l.frames.kappa(), 3), fmt(l.frames.precision(), 3), fmt(l.frames.recall(), 3),
                               fmt(l.frames.f1(), 3), QStringLiteral("%1 / %2").arg(l.events.referenceEvents).arg(l.events.otherEvents),
                               QString::number(l.events.matched), fmt(l.events.meanAbsOnsetError, 3), fmt(l.events.meanAbsOffsetError, 3)});
-        t.caption = tr("%1 against %2 over %3 frames%4 (%5). Cohen's kappa frame by frame; precision and recall take the "
+        t.caption = Text::tr("%1 against %2 over %3 frames%4 (%5). Cohen's kappa frame by frame; precision and recall take the "
                        "first as the reference; events matched one to one by overlap.")
                         .arg(r.reference, r.other)
                         .arg(r.frames)
-                        .arg(r.excludedFrames ? tr(", %1 OpenFace frames without tracking left out").arg(r.excludedFrames) : QString())
+                        .arg(r.excludedFrames ? Text::tr(", %1 OpenFace frames without tracking left out").arg(r.excludedFrames) : QString())
                         .arg(source);
         doc.table(t);
     }
@@ -393,8 +393,8 @@ void videoSection(ReportDocument &doc, const ReportOptions &o)
     if (!o.video)
         return;
     const VideoComparison &v = *o.video;
-    doc.heading(tr("Video comparison"));
-    doc.paragraph(tr("%1 against %2: %3 frames compared (%4 and %5 in the files), %6x%7. Mean SSIM %8 (grayscale, %9 window); "
+    doc.heading(Text::tr("Video comparison"));
+    doc.paragraph(Text::tr("%1 against %2: %3 frames compared (%4 and %5 in the files), %6x%7. Mean SSIM %8 (grayscale, %9 window); "
                      "mean PSNR %10 dB over %11 differing frames, %12 frames identical. PSNR uses peak 255 in double precision "
                      "over the colour frames; the paper's notebook subtracted uint8 arrays, which wraps squared differences "
                      "modulo 256 (its value is kept per frame in video.csv as psnr_paper_uint8).")
@@ -404,14 +404,14 @@ void videoSection(ReportDocument &doc, const ReportOptions &o)
                       .arg(v.framesB)
                       .arg(v.width)
                       .arg(v.height)
-                      .arg(fmt(v.meanSsim), v.window == SsimWindow::PaperUniform7 ? tr("the notebook's 7×7 uniform") : tr("11×11 Gaussian"),
+                      .arg(fmt(v.meanSsim), v.window == SsimWindow::PaperUniform7 ? Text::tr("the notebook's 7×7 uniform") : Text::tr("11×11 Gaussian"),
                            fmt(v.meanPsnr, 2))
                       .arg(int(v.frames.size()) - v.identicalFrames)
                       .arg(v.identicalFrames));
     LineChart s, p;
-    s.title = tr("SSIM per frame");
-    p.title = tr("PSNR per frame (identical frames omitted)");
-    s.xLabel = p.xLabel = tr("frame");
+    s.title = Text::tr("SSIM per frame");
+    p.title = Text::tr("PSNR per frame (identical frames omitted)");
+    s.xLabel = p.xLabel = Text::tr("frame");
     s.yLabel = QStringLiteral("SSIM");
     p.yLabel = QStringLiteral("dB");
     s.width = p.width = 560;
@@ -429,8 +429,8 @@ void videoSection(ReportDocument &doc, const ReportOptions &o)
         std::vector<uchar> png;
         cv::imencode(".png", v.worstFramePanel, png);
         doc.figure(imageSvg(png, v.worstFramePanel.cols, v.worstFramePanel.rows,
-                            tr("Frame %1, the lowest SSIM (%2)").arg(v.worstFrame).arg(fmt(v.frames[size_t(v.worstFrame)].ssim))),
-                   tr("Left: %1; middle: %2; right: the SSIM map (dark = different) with regions over 40 px boxed, as the notebook draws them.")
+                            Text::tr("Frame %1, the lowest SSIM (%2)").arg(v.worstFrame).arg(fmt(v.frames[size_t(v.worstFrame)].ssim))),
+                   Text::tr("Left: %1; middle: %2; right: the SSIM map (dark = different) with regions over 40 px boxed, as the notebook draws them.")
                        .arg(QFileInfo(v.pathA).fileName(), QFileInfo(v.pathB).fileName()));
     }
 }
@@ -439,37 +439,37 @@ void problemsSection(ReportDocument &doc, const MetricsRun &run)
 {
     const MetricsResult &r = run.result;
     ReportTable t;
-    t.header = {tr("Problem"), tr("File")};
+    t.header = {Text::tr("Problem"), Text::tr("File")};
     for (const QString &f : r.unpairedGroundTruth)
-        t.rows.push_back({tr("ground truth without prediction"), f});
+        t.rows.push_back({Text::tr("ground truth without prediction"), f});
     for (size_t s = 0; s < r.unpairedPredictions.size(); ++s)
         for (const QString &f : r.unpairedPredictions[s])
-            t.rows.push_back({tr("%1 prediction without ground truth").arg(r.predictionSets.value(int(s))), f});
+            t.rows.push_back({Text::tr("%1 prediction without ground truth").arg(r.predictionSets.value(int(s))), f});
     for (const QString &f : r.unmatchedNames)
-        t.rows.push_back({tr("name does not match the key pattern"), f});
+        t.rows.push_back({Text::tr("name does not match the key pattern"), f});
     for (const QString &f : r.duplicateKeys)
-        t.rows.push_back({tr("key found twice"), f});
+        t.rows.push_back({Text::tr("key found twice"), f});
     for (const FileFailure &f : r.failures)
-        t.rows.push_back({tr("could not be read or compared"), f.message});
+        t.rows.push_back({Text::tr("could not be read or compared"), f.message});
     if (t.rows.empty())
         return;
-    doc.heading(tr("Files left out"));
+    doc.heading(Text::tr("Files left out"));
     t.collapsed = t.rows.size() > 10;
     doc.table(t);
 }
 
 void provenanceSection(ReportDocument &doc, const Provenance &p)
 {
-    doc.heading(tr("Provenance"));
-    doc.paragraph(tr("Created %1 by aubs %2. Command: %3").arg(p.createdUtc, p.toolVersion, p.commandLine.join(QLatin1Char(' '))));
-    doc.paragraph(tr("Settings: %1").arg(QString::fromUtf8(QJsonDocument(p.settings).toJson(QJsonDocument::Compact))));
+    doc.heading(Text::tr("Provenance"));
+    doc.paragraph(Text::tr("Created %1 by aubs %2. Command: %3").arg(p.createdUtc, p.toolVersion, p.commandLine.join(QLatin1Char(' '))));
+    doc.paragraph(Text::tr("Settings: %1").arg(QString::fromUtf8(QJsonDocument(p.settings).toJson(QJsonDocument::Compact))));
     ReportTable t;
-    t.header = {tr("Role"), tr("File"), tr("Bytes"), QStringLiteral("SHA-256")};
+    t.header = {Text::tr("Role"), Text::tr("File"), Text::tr("Bytes"), QStringLiteral("SHA-256")};
     t.numeric = {false, false, true, false};
     for (const InputFile &f : p.files)
         t.rows.push_back({f.role, f.path, QString::number(f.bytes), f.sha256});
     t.collapsed = t.rows.size() > 12;
-    t.caption = tr("%1 input files.").arg(p.files.size());
+    t.caption = Text::tr("%1 input files.").arg(p.files.size());
     doc.table(t);
 }
 
@@ -477,7 +477,7 @@ void writeFile(const QString &path, const QByteArray &data)
 {
     QFile f(path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(data) != data.size())
-        throw FileError(path, tr("cannot write: %1").arg(f.errorString()));
+        throw FileError(path, Text::tr("cannot write: %1").arg(f.errorString()));
 }
 
 QString csvNumber(double v)
@@ -492,7 +492,7 @@ ReportContent buildMetricsReport(const MetricsRequest &request, const MetricsRun
     ReportContent out;
     ReportDocument &doc = out.document;
     doc.title = o.title;
-    doc.subtitle = tr("%1 recordings, prediction sets %2, %3 mode · aubs %4 · %5")
+    doc.subtitle = Text::tr("%1 recordings, prediction sets %2, %3 mode · aubs %4 · %5")
                        .arg(run.summaries.empty() ? 0 : run.summaries.front().all.recordings)
                        .arg(run.result.predictionSets.join(QStringLiteral(", ")), modeName(request.options.align.mode),
                             QStringLiteral(AUBS_VERSION), QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'")));
@@ -502,17 +502,17 @@ ReportContent buildMetricsReport(const MetricsRequest &request, const MetricsRun
     for (const RecordingMetrics &m : run.result.recordings) {
         if (!seen.contains(m.groundTruthPath)) {
             seen << m.groundTruthPath;
-            files.emplace_back(tr("ground truth"), m.groundTruthPath);
+            files.emplace_back(Text::tr("ground truth"), m.groundTruthPath);
         }
         files.emplace_back(m.predictionSet, m.predictionPath);
     }
     if (!o.lagSource.isEmpty())
-        files.emplace_back(tr("lag table"), o.lagSource);
+        files.emplace_back(Text::tr("lag table"), o.lagSource);
     for (const auto &a : o.agreements)
-        files.emplace_back(tr("agreement"), a.first);
+        files.emplace_back(Text::tr("agreement"), a.first);
     if (o.video) {
-        files.emplace_back(tr("video"), o.video->pathA);
-        files.emplace_back(tr("video"), o.video->pathB);
+        files.emplace_back(Text::tr("video"), o.video->pathA);
+        files.emplace_back(Text::tr("video"), o.video->pathB);
     }
     out.provenance.files = hashFiles(files, o.jobs);
     out.provenance.settings = run.result.settings;
@@ -520,7 +520,7 @@ ReportContent buildMetricsReport(const MetricsRequest &request, const MetricsRun
     out.provenance.commandLine = o.commandLine;
 
     if (run.result.recordings.empty())
-        doc.paragraph(tr("No recording could be compared: see the files left out below."));
+        doc.paragraph(Text::tr("No recording could be compared: see the files left out below."));
     else {
         summarySection(doc, run, request);
         recordingSection(doc, request, run, o, out.shownRecording);
@@ -539,7 +539,7 @@ ReportContent buildMetricsReport(const MetricsRequest &request, const MetricsRun
 void writeReportData(const QString &folder, const MetricsRun &run, const ReportOptions &o, const Provenance &provenance)
 {
     if (!QDir().mkpath(folder))
-        throw FileError(folder, tr("cannot create the folder"));
+        throw FileError(folder, Text::tr("cannot create the folder"));
     const QDir dir(folder);
     writeResultFile(dir.filePath(QStringLiteral("metrics.json")), run.result, run.summaries, true);
     writeResultFile(dir.filePath(QStringLiteral("recordings.csv")), run.result, run.summaries, false);

@@ -11,19 +11,9 @@ add_library(aubs_studio_app STATIC
   # File > Export report writes the same PDF as `aubs report`: the one implementation, shared.
   ../cli/report_pdf.cpp)
 target_include_directories(aubs_studio_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" PRIVATE "${PROJECT_SOURCE_DIR}/studio/cli")
-target_link_libraries(aubs_studio_app PUBLIC aubs_widgets aubs_core Qt6::Widgets Qt6::Svg)
+# aubs_i18n: the translators and catalogues, shared with `aubs` (translations/CMakeLists.txt).
+target_link_libraries(aubs_studio_app PUBLIC aubs_widgets aubs_core aubs_i18n Qt6::Widgets Qt6::Svg)
 target_compile_definitions(aubs_studio_app PRIVATE AUBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 qt_add_executable(aubs-studio main.cpp)
 target_link_libraries(aubs-studio PRIVATE aubs_studio_app)
-
-# Translations: every tr() of studio/ and widgets/ (and core's QCoreApplication::translate) is
-# collected into translations/aubs_*.ts by the update_translations target (lupdate); lrelease
-# compiles them at build time into the executable's resources under :/i18n.
-file(GLOB_RECURSE aubs_translated_sources CONFIGURE_DEPENDS
-  "${PROJECT_SOURCE_DIR}/studio/app/*.cpp" "${PROJECT_SOURCE_DIR}/widgets/*.cpp" "${PROJECT_SOURCE_DIR}/widgets/*.h"
-  "${PROJECT_SOURCE_DIR}/core/*.cpp")
-set(aubs_ts_files "${PROJECT_SOURCE_DIR}/translations/aubs_en.ts" "${PROJECT_SOURCE_DIR}/translations/aubs_ja.ts")
-qt_add_lupdate(aubs-studio TS_FILES ${aubs_ts_files} SOURCES ${aubs_translated_sources} OPTIONS -no-obsolete -locations none)
-qt_add_lrelease(aubs-studio TS_FILES ${aubs_ts_files} QM_FILES_OUTPUT_VARIABLE aubs_qm_files)
-qt_add_resources(aubs-studio "aubs_translations" PREFIX "/i18n" BASE "${CMAKE_CURRENT_BINARY_DIR}" FILES ${aubs_qm_files})

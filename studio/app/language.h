@@ -1,7 +1,7 @@
 #pragma once
-// The interface language: the system locale by default, overridden by the "language" setting
-// (View > Language) or --lang. Translations (translations/aubs_*.ts) are compiled into the
-// executable at build time; Qt's own strings (dialog buttons) come from Qt's installed catalogues.
+// The studio's interface language: the system locale by default, overridden by the "language"
+// setting (View > Language) or --lang. The catalogues and the translators are core's
+// (core/i18n/translators.h), shared with `aubs`.
 
 #include <QString>
 
@@ -9,8 +9,6 @@ class QCoreApplication;
 
 namespace aubs::studio {
 
-// The languages the studio ships: "en", "ja".
-QStringList availableLanguages();
 // "" means "follow the system".
 QString languageSetting();
 void setLanguageSetting(const QString &language);

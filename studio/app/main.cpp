@@ -4,6 +4,7 @@
 // --screenshot renders the window as it would appear (after the video frames are decoded) and exits.
 #include "autosave.h"
 #include "language.h"
+#include "core/i18n/translators.h"
 #include "main_window.h"
 #include "widgets/avatar/vtk_gl_widget.h"
 #include "widgets/dataset/dataset_panel.h"
@@ -89,8 +90,8 @@ int main(int argc, char **argv)
     parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Projects or files to open."), QStringLiteral("[files...]"));
     parser.process(app);
 
-    if (parser.isSet(lang) && !aubs::studio::availableLanguages().contains(parser.value(lang)))
-        return fail(QStringLiteral("--lang: expected one of %1").arg(aubs::studio::availableLanguages().join(", ")));
+    if (parser.isSet(lang) && !aubs::availableLanguages().contains(parser.value(lang)))
+        return fail(QStringLiteral("--lang: expected one of %1").arg(aubs::availableLanguages().join(", ")));
     aubs::studio::installTranslations(app, parser.value(lang));
 
     const bool screenshot = parser.isSet(shot);

@@ -1,5 +1,6 @@
 #include "cli_support.h"
 
+#include <QCoreApplication>
 #include <QThread>
 #include <cstdio>
 #include <unistd.h>
@@ -7,6 +8,11 @@
 namespace aubs::cli {
 
 namespace {
+
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::cli::Support)
+};
 
 std::vector<Command> &registry()
 {
@@ -38,8 +44,10 @@ void parseOrExit(QCommandLineParser &parser, const QString &command, const QStri
         throw UsageError(parser.errorText());
     if (parser.isSet(help)) {
         QString text = parser.helpText();
-        // Qt names the binary; show the subcommand as users type it.
-        text.replace(QStringLiteral("Usage: ") + arguments.value(0), QStringLiteral("Usage: aubs ") + command);
+        // Qt names the binary in its usage line (in the interface language); show the subcommand
+        // as users type it.
+        if (const qsizetype at = text.indexOf(arguments.value(0)); at >= 0)
+            text.replace(at, arguments.value(0).size(), QStringLiteral("aubs ") + command);
         std::fputs(text.toUtf8().constData(), stdout);
         std::exit(kExitOk);
     }
@@ -60,7 +68,7 @@ int jobsOption(const QCommandLineParser &parser)
     bool ok = false;
     const int n = parser.value(QStringLiteral("jobs")).toInt(&ok);
     if (!ok || n < 1)
-        throw UsageError(QStringLiteral("--jobs expects a whole number of at least 1, got '%1'")
+        throw UsageError(Text::tr("--jobs expects a whole number of at least 1, got '%1'")
                              .arg(parser.value(QStringLiteral("jobs"))));
     return n;
 }
@@ -78,7 +86,7 @@ Shard shardOption(const QCommandLineParser &parser)
         s.count = parts[1].toInt(&ok2);
     }
     if (!ok1 || !ok2 || s.count < 1 || s.index < 1 || s.index > s.count)
-        throw UsageError(QStringLiteral("--shard expects K/N with 1 <= K <= N, got '%1'").arg(v));
+        throw UsageError(Text::tr("--shard expects K/N with 1 <= K <= N, got '%1'").arg(v));
     return s;
 }
 
@@ -87,7 +95,7 @@ double positiveDouble(const QString &text, const QString &option)
     bool ok = false;
     const double v = text.toDouble(&ok);
     if (!ok || !(v > 0))
-        throw UsageError(QStringLiteral("%1 expects a positive number, got '%2'").arg(option, text));
+        throw UsageError(Text::tr("%1 expects a positive number, got '%2'").arg(option, text));
     return v;
 }
 

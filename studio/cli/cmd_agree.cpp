@@ -18,10 +18,10 @@ namespace {
 using namespace aubs;
 using namespace aubs::annotation;
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::cli::agree", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::cli::agree)
+};
 
 Tier tierFrom(const QString &path, const QString &name)
 {
@@ -34,7 +34,7 @@ Tier tierFrom(const QString &path, const QString &name)
     QStringList names;
     for (const Tier &t : set.tiers)
         names << t.name;
-    throw FileError(path, tr("no tier named '%1' (the file has: %2)").arg(name, names.join(QStringLiteral(", "))));
+    throw FileError(path, Text::tr("no tier named '%1' (the file has: %2)").arg(name, names.join(QStringLiteral(", "))));
 }
 
 QString figure(double v, int decimals = 3)
@@ -44,19 +44,19 @@ QString figure(double v, int decimals = 3)
 
 void printTable(const AgreementReport &r)
 {
-    cli::printLine(tr("reference: %1   other: %2   frames: %3").arg(r.reference, r.other).arg(r.frames) +
-                   (r.excludedFrames > 0 ? tr(" (%1 skipped: tracking failed)").arg(r.excludedFrames) : QString()));
+    cli::printLine(Text::tr("reference: %1   other: %2   frames: %3").arg(r.reference, r.other).arg(r.frames) +
+                   (r.excludedFrames > 0 ? Text::tr(" (%1 skipped: tracking failed)").arg(r.excludedFrames) : QString()));
     cli::printLine(QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9 %10")
-                       .arg(tr("label"), -12)
-                       .arg(tr("name"), -24)
-                       .arg(tr("kappa"), 7)
-                       .arg(tr("prec"), 6)
-                       .arg(tr("recall"), 6)
-                       .arg(tr("F1"), 6)
-                       .arg(tr("events"), 9)
-                       .arg(tr("matched"), 7)
-                       .arg(tr("|onset| s"), 9)
-                       .arg(tr("|offset| s"), 10));
+                       .arg(Text::tr("label"), -12)
+                       .arg(Text::tr("name"), -24)
+                       .arg(Text::tr("kappa"), 7)
+                       .arg(Text::tr("prec"), 6)
+                       .arg(Text::tr("recall"), 6)
+                       .arg(Text::tr("F1"), 6)
+                       .arg(Text::tr("events"), 9)
+                       .arg(Text::tr("matched"), 7)
+                       .arg(Text::tr("|onset| s"), 9)
+                       .arg(Text::tr("|offset| s"), 10));
     for (const LabelAgreement &l : r.labels) {
         const auto n = facs::auNumber(l.label);
         const QString name = n ? QString::fromLatin1(facs::actionUnit(*n)->name) : QString();
@@ -78,29 +78,29 @@ int run(const QStringList &args)
 {
     QCommandLineParser parser;
     parser.addOptions({
-        {QStringLiteral("eaf"), tr("ELAN file holding the reference coding."), QStringLiteral("FILE")},
-        {QStringLiteral("tier"), tr("The reference tier (FACS labels such as AU12, 12 or 12C)."), QStringLiteral("NAME")},
-        {QStringLiteral("openface"), tr("Compare with this OpenFace CSV (AUxx_c presence by default)."), QStringLiteral("FILE")},
-        {QStringLiteral("threshold"), tr("With --openface: present where AUxx_r >= X instead of AUxx_c."), QStringLiteral("X")},
-        {QStringLiteral("eaf2"), tr("Compare with a second coder's tier in this ELAN file (default: --eaf)."), QStringLiteral("FILE")},
-        {QStringLiteral("tier2"), tr("The second coder's tier."), QStringLiteral("NAME")},
-        {QStringLiteral("rate"), tr("Frames per second: the frame grid for two coders (default 30); with "
+        {QStringLiteral("eaf"), Text::tr("ELAN file holding the reference coding."), QStringLiteral("FILE")},
+        {QStringLiteral("tier"), Text::tr("The reference tier (FACS labels such as AU12, 12 or 12C)."), QStringLiteral("NAME")},
+        {QStringLiteral("openface"), Text::tr("Compare with this OpenFace CSV (AUxx_c presence by default)."), QStringLiteral("FILE")},
+        {QStringLiteral("threshold"), Text::tr("With --openface: present where AUxx_r >= X instead of AUxx_c."), QStringLiteral("X")},
+        {QStringLiteral("eaf2"), Text::tr("Compare with a second coder's tier in this ELAN file (default: --eaf)."), QStringLiteral("FILE")},
+        {QStringLiteral("tier2"), Text::tr("The second coder's tier."), QStringLiteral("NAME")},
+        {QStringLiteral("rate"), Text::tr("Frames per second: the frame grid for two coders (default 30); with "
                                     "--openface, overrides the CSV's rate."), QStringLiteral("HZ")},
-        {QStringLiteral("json"), tr("Print a JSON object instead of the table.")},
+        {QStringLiteral("json"), Text::tr("Print a JSON object instead of the table.")},
     });
     cli::parseOrExit(parser, QStringLiteral("agree"),
-                     tr("Agreement per action unit (or label): frame-wise Cohen's kappa, precision, recall and F1 "
+                     Text::tr("Agreement per action unit (or label): frame-wise Cohen's kappa, precision, recall and F1 "
                         "with the first tier as reference, and event-level onset/offset errors of events matched "
                         "by overlap. Either a coding tier against OpenFace (--openface), or two coders' tiers "
                         "(--tier2, optionally in --eaf2). See docs/annotation.md."),
                      args);
     if (!parser.isSet(QStringLiteral("eaf")) || !parser.isSet(QStringLiteral("tier")))
-        throw cli::UsageError(tr("--eaf and --tier are required"));
+        throw cli::UsageError(Text::tr("--eaf and --tier are required"));
     const bool openFace = parser.isSet(QStringLiteral("openface"));
     if (openFace == parser.isSet(QStringLiteral("tier2")))
-        throw cli::UsageError(tr("give either --openface or --tier2"));
+        throw cli::UsageError(Text::tr("give either --openface or --tier2"));
     if (!openFace && parser.isSet(QStringLiteral("threshold")))
-        throw cli::UsageError(tr("--threshold applies to --openface only"));
+        throw cli::UsageError(Text::tr("--threshold applies to --openface only"));
     const bool rateSet = parser.isSet(QStringLiteral("rate"));
     const double rate = rateSet ? cli::positiveDouble(parser.value(QStringLiteral("rate")), QStringLiteral("--rate")) : 0.0;
     const QString eaf = parser.value(QStringLiteral("eaf"));
@@ -116,7 +116,7 @@ int run(const QStringList &args)
             bool ok = false;
             options.intensityThreshold = parser.value(QStringLiteral("threshold")).toDouble(&ok);
             if (!ok)
-                throw cli::UsageError(tr("--threshold needs a number"));
+                throw cli::UsageError(Text::tr("--threshold needs a number"));
         }
         try {
             report = agreeWithOpenFace(reference, track, options);

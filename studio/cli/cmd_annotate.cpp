@@ -22,10 +22,10 @@ namespace {
 using namespace aubs;
 using namespace aubs::annotation;
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::cli::annotate", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::cli::annotate)
+};
 
 void printNotes(const QString &path, const QStringList &notes)
 {
@@ -40,7 +40,7 @@ double numberOption(const QCommandLineParser &parser, const QString &name, doubl
     bool ok = false;
     const double v = parser.value(name).toDouble(&ok);
     if (!ok || v < 0)
-        throw cli::UsageError(tr("--%1 needs a number >= 0").arg(name));
+        throw cli::UsageError(Text::tr("--%1 needs a number >= 0").arg(name));
     return v;
 }
 
@@ -59,12 +59,12 @@ int runAuto(const QCommandLineParser &parser)
 {
     const QString out = parser.value(QStringLiteral("out"));
     if (out.isEmpty())
-        throw cli::UsageError(tr("auto needs --out FILE.eaf"));
+        throw cli::UsageError(Text::tr("auto needs --out FILE.eaf"));
     const bool prediction = parser.isSet(QStringLiteral("prediction"));
     if (prediction != parser.isSet(QStringLiteral("ground-truth")))
-        throw cli::UsageError(tr("--prediction and --ground-truth go together"));
+        throw cli::UsageError(Text::tr("--prediction and --ground-truth go together"));
     if (!prediction && !parser.isSet(QStringLiteral("openface")) && !parser.isSet(QStringLiteral("tracking")))
-        throw cli::UsageError(tr("give --openface, --tracking, or --prediction with --ground-truth"));
+        throw cli::UsageError(Text::tr("give --openface, --tracking, or --prediction with --ground-truth"));
     AnnotationSet set;
     set.eaf.author = QStringLiteral("aubs annotate auto");
     if (parser.isSet(QStringLiteral("openface"))) {
@@ -73,12 +73,12 @@ int runAuto(const QCommandLineParser &parser)
         set.vocabularies.append(facs::vocabulary());
         const double minDuration = numberOption(parser, QStringLiteral("min-duration"), 0.1);
         addTier(set, path, [&] { return openFacePresenceTier(track, minDuration); });
-        addTier(set, path, [&] { return trackingLostTier(track, tr("OpenFace tracking lost")); });
+        addTier(set, path, [&] { return trackingLostTier(track, Text::tr("OpenFace tracking lost")); });
     }
     if (parser.isSet(QStringLiteral("tracking"))) {
         const QString path = parser.value(QStringLiteral("tracking"));
         const Track track = readTrack(path);
-        addTier(set, path, [&] { return trackingLostTier(track, tr("tracking lost: %1").arg(QFileInfo(path).fileName())); });
+        addTier(set, path, [&] { return trackingLostTier(track, Text::tr("tracking lost: %1").arg(QFileInfo(path).fileName())); });
     }
     if (prediction) {
         const QString predPath = parser.value(QStringLiteral("prediction"));
@@ -100,8 +100,8 @@ int runAuto(const QCommandLineParser &parser)
     writeEaf(set, out, &notes);
     printNotes(out, notes);
     for (const Tier &t : set.tiers)
-        cli::printLine(tr("%1: %2 annotations").arg(t.name).arg(t.size()));
-    cli::printLine(tr("wrote %1").arg(out));
+        cli::printLine(Text::tr("%1: %2 annotations").arg(t.name).arg(t.size()));
+    cli::printLine(Text::tr("wrote %1").arg(out));
     return cli::kExitOk;
 }
 
@@ -110,7 +110,7 @@ int runExport(const QCommandLineParser &parser)
     const QString eaf = parser.value(QStringLiteral("eaf"));
     const QString out = parser.value(QStringLiteral("out"));
     if (eaf.isEmpty() || out.isEmpty())
-        throw cli::UsageError(tr("export needs --eaf FILE and --out FILE (.tsv, .txt or .csv)"));
+        throw cli::UsageError(Text::tr("export needs --eaf FILE and --out FILE (.tsv, .txt or .csv)"));
     QStringList notes;
     const AnnotationSet set = readEaf(eaf, &notes);
     printNotes(eaf, notes);
@@ -129,8 +129,8 @@ int runExport(const QCommandLineParser &parser)
     }
     QSaveFile file(out);
     if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
-        throw FileError(out, tr("cannot write: %1").arg(file.errorString()));
-    cli::printLine(tr("wrote %1").arg(out));
+        throw FileError(out, Text::tr("cannot write: %1").arg(file.errorString()));
+    cli::printLine(Text::tr("wrote %1").arg(out));
     return cli::kExitOk;
 }
 
@@ -138,7 +138,7 @@ int runInfo(const QCommandLineParser &parser)
 {
     const QString eaf = parser.value(QStringLiteral("eaf"));
     if (eaf.isEmpty())
-        throw cli::UsageError(tr("info needs --eaf FILE"));
+        throw cli::UsageError(Text::tr("info needs --eaf FILE"));
     QStringList notes;
     const AnnotationSet set = readEaf(eaf, &notes);
     if (parser.isSet(QStringLiteral("json"))) {
@@ -156,11 +156,11 @@ int runInfo(const QCommandLineParser &parser)
     }
     printNotes(eaf, notes);
     for (const MediaDescriptor &m : set.media)
-        cli::printLine(tr("media %1 (%2), offset %3 s").arg(m.url, m.mimeType).arg(m.timeOrigin));
+        cli::printLine(Text::tr("media %1 (%2), offset %3 s").arg(m.url, m.mimeType).arg(m.timeOrigin));
     for (const Tier &t : set.tiers)
-        cli::printLine(tr("tier %1 [%2]%3: %4 annotations, %5 labels")
+        cli::printLine(Text::tr("tier %1 [%2]%3: %4 annotations, %5 labels")
                            .arg(t.name, tierKindId(t.kind),
-                                t.vocabulary.isEmpty() ? QString() : tr(", vocabulary %1").arg(t.vocabulary))
+                                t.vocabulary.isEmpty() ? QString() : Text::tr(", vocabulary %1").arg(t.vocabulary))
                            .arg(t.size())
                            .arg(t.labels().size()));
     return cli::kExitOk;
@@ -169,30 +169,30 @@ int runInfo(const QCommandLineParser &parser)
 int run(const QStringList &args)
 {
     QCommandLineParser parser;
-    parser.addPositionalArgument(QStringLiteral("action"), tr("auto, export or info"));
+    parser.addPositionalArgument(QStringLiteral("action"), Text::tr("auto, export or info"));
     parser.addOptions({
-        {QStringLiteral("out"), tr("auto: the .eaf to write; export: the .tsv/.txt (tab) or .csv to write."), QStringLiteral("FILE")},
-        {QStringLiteral("openface"), tr("auto: OpenFace CSV for AU presence events and tracking loss."), QStringLiteral("FILE")},
-        {QStringLiteral("min-duration"), tr("auto: shortest AU event kept, seconds (default 0.1)."), QStringLiteral("S")},
-        {QStringLiteral("tracking"), tr("auto: any track file whose invalid samples become a tier."), QStringLiteral("FILE")},
-        {QStringLiteral("prediction"), tr("auto: a predicted blend-shape track ..."), QStringLiteral("FILE")},
-        {QStringLiteral("ground-truth"), tr("... and its ground truth: marks where the error is large."), QStringLiteral("FILE")},
-        {QStringLiteral("threshold"), tr("auto: per-frame mean absolute error above which to mark (default 0.1)."), QStringLiteral("X")},
-        {QStringLiteral("media"), tr("auto: the video the tiers belong to (written as the media descriptor)."), QStringLiteral("FILE")},
-        {QStringLiteral("eaf"), tr("export, info: the ELAN file to read."), QStringLiteral("FILE")},
-        {QStringLiteral("rate"), tr("export: frames per second of the frame columns (default 30)."), QStringLiteral("HZ")},
-        {QStringLiteral("tiers"), tr("export: the tiers to export, comma-separated (default all)."), QStringLiteral("LIST")},
-        {QStringLiteral("json"), tr("info: print a JSON object.")},
+        {QStringLiteral("out"), Text::tr("auto: the .eaf to write; export: the .tsv/.txt (tab) or .csv to write."), QStringLiteral("FILE")},
+        {QStringLiteral("openface"), Text::tr("auto: OpenFace CSV for AU presence events and tracking loss."), QStringLiteral("FILE")},
+        {QStringLiteral("min-duration"), Text::tr("auto: shortest AU event kept, seconds (default 0.1)."), QStringLiteral("S")},
+        {QStringLiteral("tracking"), Text::tr("auto: any track file whose invalid samples become a tier."), QStringLiteral("FILE")},
+        {QStringLiteral("prediction"), Text::tr("auto: a predicted blend-shape track ..."), QStringLiteral("FILE")},
+        {QStringLiteral("ground-truth"), Text::tr("... and its ground truth: marks where the error is large."), QStringLiteral("FILE")},
+        {QStringLiteral("threshold"), Text::tr("auto: per-frame mean absolute error above which to mark (default 0.1)."), QStringLiteral("X")},
+        {QStringLiteral("media"), Text::tr("auto: the video the tiers belong to (written as the media descriptor)."), QStringLiteral("FILE")},
+        {QStringLiteral("eaf"), Text::tr("export, info: the ELAN file to read."), QStringLiteral("FILE")},
+        {QStringLiteral("rate"), Text::tr("export: frames per second of the frame columns (default 30)."), QStringLiteral("HZ")},
+        {QStringLiteral("tiers"), Text::tr("export: the tiers to export, comma-separated (default all)."), QStringLiteral("LIST")},
+        {QStringLiteral("json"), Text::tr("info: print a JSON object.")},
     });
     cli::parseOrExit(parser, QStringLiteral("annotate"),
-                     tr("Annotation files. 'auto' writes automatic tiers (OpenFace AU events, tracking loss, large "
+                     Text::tr("Annotation files. 'auto' writes automatic tiers (OpenFace AU events, tracking loss, large "
                         "prediction errors) to an ELAN .eaf for a coder to correct; 'export' writes an .eaf's tiers "
                         "as ELAN-style tab-delimited text with times in seconds and frames; 'info' lists an .eaf's "
                         "tiers. See docs/annotation.md."),
                      args);
     const QStringList positional = parser.positionalArguments();
     if (positional.size() != 1)
-        throw cli::UsageError(tr("give one action: auto, export or info"));
+        throw cli::UsageError(Text::tr("give one action: auto, export or info"));
     const QString action = positional.first();
     if (action == QLatin1String("auto"))
         return runAuto(parser);
@@ -200,7 +200,7 @@ int run(const QStringList &args)
         return runExport(parser);
     if (action == QLatin1String("info"))
         return runInfo(parser);
-    throw cli::UsageError(tr("unknown action '%1' (auto, export or info)").arg(action));
+    throw cli::UsageError(Text::tr("unknown action '%1' (auto, export or info)").arg(action));
 }
 
 const aubs::cli::CommandRegistration reg("annotate", "automatic annotation tiers to .eaf, .eaf to ELAN-style TSV/CSV, .eaf summary", &run);

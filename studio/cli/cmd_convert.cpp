@@ -12,30 +12,33 @@ namespace {
 
 using namespace aubs;
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs::cli::convert", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::cli::convert)
+};
 
 int run(const QStringList &args)
 {
     QCommandLineParser parser;
-    parser.addPositionalArgument(QStringLiteral("in"), tr("Blend-shape track to read (any readable format)."), QStringLiteral("IN"));
-    parser.addPositionalArgument(QStringLiteral("out"), tr("CSV file to write (replaced atomically)."), QStringLiteral("OUT"));
+    parser.addPositionalArgument(QStringLiteral("in"), Text::tr("Blend-shape track to read (any readable format)."), QStringLiteral("IN"));
+    parser.addPositionalArgument(QStringLiteral("out"), Text::tr("CSV file to write (replaced atomically)."), QStringLiteral("OUT"));
     parser.addOption({QStringLiteral("format"),
-                      tr("Output layout: livelinkface (Timecode, BlendShapeCount, 61 channels; the default) or plain "
+                      Text::tr("Output layout: livelinkface (Timecode, BlendShapeCount, 61 channels; the default) or plain "
                          "(the paper's 52 PascalCase columns, no time)."),
                       QStringLiteral("layout"), QStringLiteral("livelinkface")});
-    parser.addOption({QStringLiteral("input-format"), tr("Read IN as this format instead of detecting it."), QStringLiteral("id")});
-    parser.addOption({QStringLiteral("rate"), tr("Nominal rate of IN in Hz, for inputs without one."), QStringLiteral("hz")});
+    parser.addOption({QStringLiteral("input-format"), Text::tr("Read IN as this format instead of detecting it."), QStringLiteral("id")});
+    parser.addOption({QStringLiteral("rate"), Text::tr("Nominal rate of IN in Hz, for inputs without one."), QStringLiteral("hz")});
     cli::parseOrExit(parser, QStringLiteral("convert"),
-                     tr("Converts a blend-shape track (Live Link Face, plain CSV, EmoTalk .npy, MediaPipe, Audio2Face)\n"
+                     Text::tr("Converts a blend-shape track (Live Link Face, plain CSV, EmoTalk .npy, MediaPipe, Audio2Face)\n"
                         "to a Live Link Face CSV or to the paper's 52-column CSV. Channels the input lacks are\n"
                         "written as 0 and reported on stderr."),
                      args);
     const QStringList pos = parser.positionalArguments();
     if (pos.size() != 2)
-        throw cli::UsageError(tr("expected IN and OUT (see --help)"));
+        throw cli::UsageError(Text::tr("expected IN and OUT (see --help)"));
     const QString layout = parser.value(QStringLiteral("format"));
     if (layout != QLatin1String("livelinkface") && layout != QLatin1String("plain"))
-        throw cli::UsageError(tr("--format is livelinkface or plain, got '%1'").arg(layout));
+        throw cli::UsageError(Text::tr("--format is livelinkface or plain, got '%1'").arg(layout));
     ReadOptions options;
     if (parser.isSet(QStringLiteral("rate")))
         options.rateOverrideHz = cli::positiveDouble(parser.value(QStringLiteral("rate")), QStringLiteral("--rate"));
@@ -43,12 +46,12 @@ int run(const QStringList &args)
     if (parser.isSet(QStringLiteral("input-format"))) {
         const auto f = formatFromId(parser.value(QStringLiteral("input-format")));
         if (!f || !isTrackFormat(*f))
-            throw cli::UsageError(tr("unknown track --input-format '%1'").arg(parser.value(QStringLiteral("input-format"))));
+            throw cli::UsageError(Text::tr("unknown track --input-format '%1'").arg(parser.value(QStringLiteral("input-format"))));
         in = *f;
     }
     const Track track = readTrack(pos[0], in, options);
     if (track.kind() != TrackKind::BlendShapes)
-        throw cli::UsageError(tr("%1 is a %2 track, not blend shapes: only blend-shape tracks can be converted")
+        throw cli::UsageError(Text::tr("%1 is a %2 track, not blend shapes: only blend-shape tracks can be converted")
                                   .arg(pos[0], track.source().format));
     const QStringList warnings = layout == QLatin1String("plain") ? writePaperCsv(track, pos[1]) : writeLiveLinkFaceCsv(track, pos[1]);
     for (const QString &w : warnings)

@@ -13,10 +13,10 @@ namespace {
 
 using namespace aubs;
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::cli::infer", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::cli::infer)
+};
 
 std::vector<infer::BatchJob> plan(const QString &openface, const QString &out, const cli::Shard &shard)
 {
@@ -24,9 +24,9 @@ std::vector<infer::BatchJob> plan(const QString &openface, const QString &out, c
     if (in.isFile())
         return {{openface, QFileInfo(out).isDir() ? QDir(out).filePath(infer::predictionFileName(openface)) : out}};
     if (!in.isDir())
-        throw cli::UsageError(tr("--openface %1 is neither a file nor a folder").arg(openface));
+        throw cli::UsageError(Text::tr("--openface %1 is neither a file nor a folder").arg(openface));
     if (!QDir().mkpath(out))
-        throw cli::UsageError(tr("--out %1: cannot create the folder").arg(out));
+        throw cli::UsageError(Text::tr("--out %1: cannot create the folder").arg(out));
     return infer::planFolder(openface, out, [&](qsizetype i) { return shard.contains(i); });
 }
 
@@ -34,42 +34,42 @@ int run(const QStringList &args)
 {
     QCommandLineParser parser;
     parser.addOption({QStringLiteral("model"),
-                      tr("A .pth checkpoint of the paper's code, a .aubsmodel manifest, or 'baseline' (the built-in "
+                      Text::tr("A .pth checkpoint of the paper's code, a .aubsmodel manifest, or 'baseline' (the built-in "
                          "FACS-to-ARKit mapping)."),
                       QStringLiteral("MODEL")});
-    parser.addOption({QStringLiteral("openface"), tr("An OpenFace CSV, or a folder of them."), QStringLiteral("FILE_OR_DIR")});
+    parser.addOption({QStringLiteral("openface"), Text::tr("An OpenFace CSV, or a folder of them."), QStringLiteral("FILE_OR_DIR")});
     parser.addOption({QStringLiteral("out"),
-                      tr("Output CSV for one input; for a folder, the folder receiving _pred_<key>.csv files."),
+                      Text::tr("Output CSV for one input; for a folder, the folder receiving _pred_<key>.csv files."),
                       QStringLiteral("FILE_OR_DIR")});
-    parser.addOption({QStringLiteral("raw"), tr("Skip the model's moving average (the paper's models were trained with it).")});
+    parser.addOption({QStringLiteral("raw"), Text::tr("Skip the model's moving average (the paper's models were trained with it).")});
     parser.addOption({QStringLiteral("architecture"),
-                      tr("For a .pth: GRUNetPack, GRUNet, GRUNetNeg or FCNet (default: from the file name, then the keys)."),
+                      Text::tr("For a .pth: GRUNetPack, GRUNet, GRUNetNeg or FCNet (default: from the file name, then the keys)."),
                       QStringLiteral("NAME")});
     cli::addBatchOptions(parser);
     cli::parseOrExit(parser, QStringLiteral("infer"),
-                     tr("Predicts ARKit blend shapes from OpenFace action units with the paper's GRU, another network "
+                     Text::tr("Predicts ARKit blend shapes from OpenFace action units with the paper's GRU, another network "
                         "of its code, or the FACS baseline, writing the paper's 52-column CSVs."),
                      args);
     for (const char *required : {"model", "openface", "out"})
         if (!parser.isSet(QLatin1String(required)))
-            throw cli::UsageError(tr("--%1 is required").arg(QLatin1String(required)));
+            throw cli::UsageError(Text::tr("--%1 is required").arg(QLatin1String(required)));
 
     const infer::PredictOptions options{parser.isSet(QStringLiteral("raw")), cli::jobsOption(parser)};
     const infer::Model model =
         infer::loadModel(parser.value(QStringLiteral("model")), parser.value(QStringLiteral("architecture")));
     const auto jobs = plan(parser.value(QStringLiteral("openface")), parser.value(QStringLiteral("out")),
                            cli::shardOption(parser));
-    cli::printError(tr("model: %1").arg(model.info.provenance()));
+    cli::printError(Text::tr("model: %1").arg(model.info.provenance()));
 
     const infer::BatchResult r = infer::runBatch(model, jobs, options, [](qsizetype done, qsizetype total, const QString &file) {
         cli::reportProgress(done, total, file);
         return true;
     });
     for (const QString &w : r.warnings)
-        cli::printError(tr("warning: %1").arg(w));
+        cli::printError(Text::tr("warning: %1").arg(w));
     for (const QString &e : r.errors)
         cli::printError(e);
-    cli::printLine(tr("%1 predictions (%2 frames) by %3; reading %4 s, inference %5 s, writing %6 s; %7 failed")
+    cli::printLine(Text::tr("%1 predictions (%2 frames) by %3; reading %4 s, inference %5 s, writing %6 s; %7 failed")
                        .arg(r.written)
                        .arg(r.frames)
                        .arg(model.info.name)

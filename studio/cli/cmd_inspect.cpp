@@ -16,7 +16,10 @@ namespace {
 
 using namespace aubs;
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs::cli::inspect", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::cli::inspect)
+};
 
 QString kindName(TrackKind k)
 {
@@ -105,30 +108,30 @@ void printText(const QJsonObject &o)
     };
     aubs::cli::printLine(o.value(QLatin1String("path")).toString());
     const QString format = o.value(QLatin1String("format")).toString();
-    row(tr("format"), format);
+    row(Text::tr("format"), format);
     if (format == formatId(Format::TimecodeTable)) {
-        row(tr("entries"), QString::number(o.value(QLatin1String("samples")).toInt()));
+        row(Text::tr("entries"), QString::number(o.value(QLatin1String("samples")).toInt()));
         for (const QJsonValue &e : o.value(QLatin1String("entries")).toArray())
             row(QString(), QStringLiteral("%1  %2").arg(e[QLatin1String("timecode")].toString(), e[QLatin1String("name")].toString()));
         return;
     }
     if (format == formatId(Format::Video)) {
-        row(tr("frames"), QString::number(o.value(QLatin1String("samples")).toInt()));
-        row(tr("rate"), tr("%1 fps").arg(o.value(QLatin1String("rate_hz")).toDouble(), 0, 'g', 8));
-        row(tr("duration"), tr("%1 s").arg(o.value(QLatin1String("duration_s")).toDouble(), 0, 'f', 3));
-        row(tr("resolution"), o.value(QLatin1String("resolution")).toString());
+        row(Text::tr("frames"), QString::number(o.value(QLatin1String("samples")).toInt()));
+        row(Text::tr("rate"), Text::tr("%1 fps").arg(o.value(QLatin1String("rate_hz")).toDouble(), 0, 'g', 8));
+        row(Text::tr("duration"), Text::tr("%1 s").arg(o.value(QLatin1String("duration_s")).toDouble(), 0, 'f', 3));
+        row(Text::tr("resolution"), o.value(QLatin1String("resolution")).toString());
         return;
     }
     QStringList names;
     for (const QJsonValue &n : o.value(QLatin1String("channel_names")).toArray())
         names << n.toString();
-    row(tr("kind"), o.value(QLatin1String("kind")).toString());
-    row(tr("channels"), QStringLiteral("%1: %2").arg(names.size()).arg(wrapped(names, indent)));
-    row(tr("samples"), QString::number(o.value(QLatin1String("samples")).toInt()));
-    row(tr("rate"), tr("%1 Hz nominal, %2 Hz measured")
+    row(Text::tr("kind"), o.value(QLatin1String("kind")).toString());
+    row(Text::tr("channels"), QStringLiteral("%1: %2").arg(names.size()).arg(wrapped(names, indent)));
+    row(Text::tr("samples"), QString::number(o.value(QLatin1String("samples")).toInt()));
+    row(Text::tr("rate"), Text::tr("%1 Hz nominal, %2 Hz measured")
                         .arg(o.value(QLatin1String("rate_hz")).toDouble(), 0, 'g', 8)
                         .arg(o.value(QLatin1String("measured_rate_hz")).toDouble(), 0, 'f', 3));
-    row(tr("duration"), tr("%1 s (%2 to %3 s)")
+    row(Text::tr("duration"), Text::tr("%1 s (%2 to %3 s)")
                             .arg(o.value(QLatin1String("duration_s")).toDouble(), 0, 'f', 3)
                             .arg(o.value(QLatin1String("start_s")).toDouble(), 0, 'f', 3)
                             .arg(o.value(QLatin1String("end_s")).toDouble(), 0, 'f', 3));
@@ -137,13 +140,13 @@ void printText(const QJsonObject &o)
     for (const QJsonValue &s : spans)
         spanText << (s[0].toInt() == s[1].toInt() ? QString::number(s[0].toInt())
                                                   : QStringLiteral("%1-%2").arg(s[0].toInt()).arg(s[1].toInt()));
-    row(tr("invalid"), tr("%1 samples in %2 spans%3")
+    row(Text::tr("invalid"), Text::tr("%1 samples in %2 spans%3")
                            .arg(o.value(QLatin1String("invalid_samples")).toInt())
                            .arg(spans.size())
                            .arg(spanText.isEmpty() ? QString() : QStringLiteral(": ") + wrapped(spanText, indent)));
     bool first = true;
     for (const QJsonValue &n : o.value(QLatin1String("notes")).toArray()) {
-        row(first ? tr("notes") : QString(), n.toString());
+        row(first ? Text::tr("notes") : QString(), n.toString());
         first = false;
     }
 }
@@ -151,22 +154,22 @@ void printText(const QJsonObject &o)
 int run(const QStringList &args)
 {
     QCommandLineParser parser;
-    parser.addPositionalArgument(QStringLiteral("files"), tr("Track, video or timecode-table files."), QStringLiteral("FILE..."));
-    parser.addOption({QStringLiteral("json"), tr("Print a JSON array, one object per file.")});
-    parser.addOption({QStringLiteral("format"), tr("Read every file as this format instead of detecting it (%1).")
+    parser.addPositionalArgument(QStringLiteral("files"), Text::tr("Track, video or timecode-table files."), QStringLiteral("FILE..."));
+    parser.addOption({QStringLiteral("json"), Text::tr("Print a JSON array, one object per file.")});
+    parser.addOption({QStringLiteral("format"), Text::tr("Read every file as this format instead of detecting it (%1).")
                                                     .arg(QStringLiteral("openface, livelinkface, plain, emotalk-npy, "
                                                                         "mediapipe-csv, mediapipe-json, audio2face-json")),
                       QStringLiteral("id")});
-    parser.addOption({QStringLiteral("rate"), tr("Nominal rate in Hz for files without one (default: the format's)."),
+    parser.addOption({QStringLiteral("rate"), Text::tr("Nominal rate in Hz for files without one (default: the format's)."),
                       QStringLiteral("hz")});
     cli::parseOrExit(parser, QStringLiteral("inspect"),
-                     tr("Reports what each file is and holds: detected format, channels, samples, rate (Hz), duration (s),\n"
+                     Text::tr("Reports what each file is and holds: detected format, channels, samples, rate (Hz), duration (s),\n"
                         "invalid samples and their spans (first-last sample index), and what the reader inferred.\n"
                         "Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be read."),
                      args);
     const QStringList files = parser.positionalArguments();
     if (files.isEmpty())
-        throw cli::UsageError(tr("no FILE given (see --help)"));
+        throw cli::UsageError(Text::tr("no FILE given (see --help)"));
     ReadOptions options;
     if (parser.isSet(QStringLiteral("rate")))
         options.rateOverrideHz = cli::positiveDouble(parser.value(QStringLiteral("rate")), QStringLiteral("--rate"));
@@ -174,7 +177,7 @@ int run(const QStringList &args)
     if (parser.isSet(QStringLiteral("format"))) {
         forced = formatFromId(parser.value(QStringLiteral("format")));
         if (!forced || !isTrackFormat(*forced))
-            throw cli::UsageError(tr("unknown track --format '%1'").arg(parser.value(QStringLiteral("format"))));
+            throw cli::UsageError(Text::tr("unknown track --format '%1'").arg(parser.value(QStringLiteral("format"))));
     }
 
     QJsonArray results;

@@ -19,10 +19,10 @@ namespace {
 using namespace aubs;
 using namespace aubs::align;
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::cli::lag", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::cli::lag)
+};
 
 // "AU26_r:jawOpen,AU45:EyeBlinkLeft" -> canonical pairs.
 std::vector<ChannelPair> parseChannels(const QString &text)
@@ -33,12 +33,12 @@ std::vector<ChannelPair> parseChannels(const QString &text)
         const auto au = sides.size() == 2 ? names::actionUnit(sides[0].trimmed()) : std::nullopt;
         const auto bs = sides.size() == 2 ? names::blendShape(sides[1].trimmed()) : std::nullopt;
         if (!au || !bs)
-            throw cli::UsageError(tr("--channels expects AU:blendShape pairs separated by commas "
+            throw cli::UsageError(Text::tr("--channels expects AU:blendShape pairs separated by commas "
                                      "(e.g. AU26_r:jawOpen,AU45_r:eyeBlinkLeft), got '%1'").arg(item));
         pairs.push_back({*au, *bs});
     }
     if (pairs.empty())
-        throw cli::UsageError(tr("--channels names no pair"));
+        throw cli::UsageError(Text::tr("--channels names no pair"));
     return pairs;
 }
 
@@ -47,7 +47,7 @@ LagOptions lagOptions(const QCommandLineParser &parser)
     const QString method = parser.value(QStringLiteral("method"));
     std::optional<LagOptions> o = presetByName(method);
     if (!o)
-        throw cli::UsageError(tr("unknown --method '%1' (one of: %2)").arg(method, presetNames().join(QStringLiteral(", "))));
+        throw cli::UsageError(Text::tr("unknown --method '%1' (one of: %2)").arg(method, presetNames().join(QStringLiteral(", "))));
     if (parser.isSet(QStringLiteral("channels")))
         o->pairs = parseChannels(parser.value(QStringLiteral("channels")));
     if (parser.isSet(QStringLiteral("max-lag-s")))
@@ -57,7 +57,7 @@ LagOptions lagOptions(const QCommandLineParser &parser)
     if (parser.isSet(QStringLiteral("min-overlap"))) {
         const double f = cli::positiveDouble(parser.value(QStringLiteral("min-overlap")), QStringLiteral("--min-overlap"));
         if (f > 1)
-            throw cli::UsageError(tr("--min-overlap is a fraction of the shorter track, at most 1"));
+            throw cli::UsageError(Text::tr("--min-overlap is a fraction of the shorter track, at most 1"));
         o->minOverlap = f;
     }
     if (parser.isSet(QStringLiteral("subframe")))
@@ -117,40 +117,40 @@ int runSingle(const QCommandLineParser &parser, const LagOptions &options)
             {QStringLiteral("arkit"), arPath}}));
         return cli::kExitOk;
     }
-    cli::printLine(tr("method      %1").arg(e.method));
-    cli::printLine(tr("max_lag     %1 samples at %2 Hz%3")
+    cli::printLine(Text::tr("method      %1").arg(e.method));
+    cli::printLine(Text::tr("max_lag     %1 samples at %2 Hz%3")
                        .arg(e.maxLag)
                        .arg(e.lagRateHz, 0, 'f', 3)
-                       .arg(e.lagSamples != e.maxLag ? tr(" (refined %1)").arg(e.lagSamples, 0, 'f', 3) : QString()));
-    cli::printLine(tr("delay_s     %1").arg(e.delaySeconds, 0, 'f', 6));
-    cli::printLine(tr("offset_s    %1  (ARKit track offset on the recording clock)").arg(e.offsetSeconds, 0, 'f', 6));
-    cli::printLine(tr("max_corr    %1").arg(e.maxCorr, 0, 'g', 10));
-    cli::printLine(tr("confidence  peak NCC %1, peak ratio %2").arg(e.peakNcc, 0, 'f', 3).arg(e.peakRatio, 0, 'f', 2));
-    cli::printLine(tr("openface    %1 frames, %2 fps  %3").arg(e.referenceSamples).arg(e.referenceRateHz, 0, 'f', 3).arg(ofPath));
-    cli::printLine(tr("arkit       %1 frames, %2 fps  %3%4")
+                       .arg(e.lagSamples != e.maxLag ? Text::tr(" (refined %1)").arg(e.lagSamples, 0, 'f', 3) : QString()));
+    cli::printLine(Text::tr("delay_s     %1").arg(e.delaySeconds, 0, 'f', 6));
+    cli::printLine(Text::tr("offset_s    %1  (ARKit track offset on the recording clock)").arg(e.offsetSeconds, 0, 'f', 6));
+    cli::printLine(Text::tr("max_corr    %1").arg(e.maxCorr, 0, 'g', 10));
+    cli::printLine(Text::tr("confidence  peak NCC %1, peak ratio %2").arg(e.peakNcc, 0, 'f', 3).arg(e.peakRatio, 0, 'f', 2));
+    cli::printLine(Text::tr("openface    %1 frames, %2 fps  %3").arg(e.referenceSamples).arg(e.referenceRateHz, 0, 'f', 3).arg(ofPath));
+    cli::printLine(Text::tr("arkit       %1 frames, %2 fps  %3%4")
                        .arg(e.targetSamples)
                        .arg(e.targetRateHz, 0, 'f', 3)
-                       .arg(arPath, outlier ? tr("  (outlier: frame counts differ by more than 60)") : QString()));
+                       .arg(arPath, outlier ? Text::tr("  (outlier: frame counts differ by more than 60)") : QString()));
     return cli::kExitOk;
 }
 
 int runBatch(const QCommandLineParser &parser, const LagOptions &options)
 {
     if (!parser.isSet(QStringLiteral("out")))
-        throw cli::UsageError(tr("--openface-dir and --arkit-dir need --out FILE for the lag table"));
+        throw cli::UsageError(Text::tr("--openface-dir and --arkit-dir need --out FILE for the lag table"));
     const KeyPattern ofPattern = patternOption(parser, QStringLiteral("key-pattern"), KeyPattern::paper());
     const KeyPattern arPattern = patternOption(parser, QStringLiteral("arkit-key-pattern"),
                                                parser.isSet(QStringLiteral("key-pattern")) ? ofPattern : paperArkitKeyPattern());
     const Pairing pairing = pairLagFiles(parser.value(QStringLiteral("openface-dir")), parser.value(QStringLiteral("arkit-dir")),
                                          ofPattern, arPattern);
     for (const QString &p : pairing.unpairedOpenFace)
-        cli::printError(tr("unpaired OpenFace file (no ARKit file with its key): %1").arg(p));
+        cli::printError(Text::tr("unpaired OpenFace file (no ARKit file with its key): %1").arg(p));
     for (const QString &p : pairing.unpairedArkit)
-        cli::printError(tr("unpaired ARKit file (no OpenFace file with its key): %1").arg(p));
+        cli::printError(Text::tr("unpaired ARKit file (no OpenFace file with its key): %1").arg(p));
     for (const QString &p : pairing.duplicates)
-        cli::printError(tr("duplicate key, file ignored: %1").arg(p));
+        cli::printError(Text::tr("duplicate key, file ignored: %1").arg(p));
     if (!pairing.ignored.isEmpty())
-        cli::printError(tr("%1 .csv files match neither key pattern (first: %2)").arg(pairing.ignored.size()).arg(pairing.ignored.first()));
+        cli::printError(Text::tr("%1 .csv files match neither key pattern (first: %2)").arg(pairing.ignored.size()).arg(pairing.ignored.first()));
 
     const cli::Shard shard = cli::shardOption(parser);
     std::vector<LagPairFiles> mine;
@@ -158,7 +158,7 @@ int runBatch(const QCommandLineParser &parser, const LagOptions &options)
         if (shard.contains(i))
             mine.push_back(pairing.pairs[size_t(i)]);
     if (mine.empty())
-        throw cli::UsageError(tr("no OpenFace/ARKit pair found (shard %1/%2 of %3 pairs)")
+        throw cli::UsageError(Text::tr("no OpenFace/ARKit pair found (shard %1/%2 of %3 pairs)")
                                   .arg(shard.index).arg(shard.count).arg(pairing.pairs.size()));
 
     LagBatchOptions batch;
@@ -177,7 +177,7 @@ int runBatch(const QCommandLineParser &parser, const LagOptions &options)
         outliers += r.outlier ? 1 : 0;
     }
     writeLagTable(parser.value(QStringLiteral("out")), rows, parser.isSet(QStringLiteral("confidence")));
-    cli::printError(tr("%1 pairs measured, %2 outliers, %3 failed, %4 unpaired; table: %5")
+    cli::printError(Text::tr("%1 pairs measured, %2 outliers, %3 failed, %4 unpaired; table: %5")
                         .arg(int(rows.size()) - failed)
                         .arg(outliers)
                         .arg(failed)
@@ -190,27 +190,27 @@ int run(const QStringList &args)
 {
     QCommandLineParser parser;
     parser.addOptions({
-        {QStringLiteral("openface"), tr("OpenFace CSV (the reference track)."), QStringLiteral("FILE")},
-        {QStringLiteral("arkit"), tr("ARKit blend-shape file: Live Link Face or plain CSV (the track to shift)."), QStringLiteral("FILE")},
-        {QStringLiteral("openface-dir"), tr("Batch: folder of OpenFace CSVs, searched recursively."), QStringLiteral("DIR")},
-        {QStringLiteral("arkit-dir"), tr("Batch: folder of ARKit CSVs, searched recursively."), QStringLiteral("DIR")},
-        {QStringLiteral("out"), tr("Batch: the lag table to write (the paper's columns plus outlier)."), QStringLiteral("FILE")},
-        {QStringLiteral("method"), tr("paper (default), ncc or ncc-time; see docs/align.md."), QStringLiteral("NAME"), QStringLiteral("paper")},
-        {QStringLiteral("channels"), tr("Channel pairs scored together, AU:blendShape[,...] (default AU26_r:jawOpen)."), QStringLiteral("LIST")},
-        {QStringLiteral("max-lag-s"), tr("Search only lags up to this many seconds either way."), QStringLiteral("S")},
-        {QStringLiteral("min-overlap"), tr("Shortest overlap a lag may leave, fraction of the shorter track."), QStringLiteral("F")},
-        {QStringLiteral("resample-hz"), tr("ncc-time: the common time base (default: the higher frame rate)."), QStringLiteral("HZ")},
-        {QStringLiteral("subframe"), tr("Refine the peak to a fraction of a frame (parabola; on in ncc, ncc-time).")},
-        {QStringLiteral("key-pattern"), tr("Regular expression with named groups participant, volume, script (or key) "
+        {QStringLiteral("openface"), Text::tr("OpenFace CSV (the reference track)."), QStringLiteral("FILE")},
+        {QStringLiteral("arkit"), Text::tr("ARKit blend-shape file: Live Link Face or plain CSV (the track to shift)."), QStringLiteral("FILE")},
+        {QStringLiteral("openface-dir"), Text::tr("Batch: folder of OpenFace CSVs, searched recursively."), QStringLiteral("DIR")},
+        {QStringLiteral("arkit-dir"), Text::tr("Batch: folder of ARKit CSVs, searched recursively."), QStringLiteral("DIR")},
+        {QStringLiteral("out"), Text::tr("Batch: the lag table to write (the paper's columns plus outlier)."), QStringLiteral("FILE")},
+        {QStringLiteral("method"), Text::tr("paper (default), ncc or ncc-time; see docs/align.md."), QStringLiteral("NAME"), QStringLiteral("paper")},
+        {QStringLiteral("channels"), Text::tr("Channel pairs scored together, AU:blendShape[,...] (default AU26_r:jawOpen)."), QStringLiteral("LIST")},
+        {QStringLiteral("max-lag-s"), Text::tr("Search only lags up to this many seconds either way."), QStringLiteral("S")},
+        {QStringLiteral("min-overlap"), Text::tr("Shortest overlap a lag may leave, fraction of the shorter track."), QStringLiteral("F")},
+        {QStringLiteral("resample-hz"), Text::tr("ncc-time: the common time base (default: the higher frame rate)."), QStringLiteral("HZ")},
+        {QStringLiteral("subframe"), Text::tr("Refine the peak to a fraction of a frame (parabola; on in ncc, ncc-time).")},
+        {QStringLiteral("key-pattern"), Text::tr("Regular expression with named groups participant, volume, script (or key) "
                                             "pairing the files (default: the paper's naming)."), QStringLiteral("REGEX")},
-        {QStringLiteral("arkit-key-pattern"), tr("The ARKit side's pattern when it differs from --key-pattern."), QStringLiteral("REGEX")},
-        {QStringLiteral("export-aligned"), tr("Also write the paper's corrected pairs (ground_truth/ and au/ CSVs; outliers skipped)."), QStringLiteral("DIR")},
-        {QStringLiteral("confidence"), tr("Batch: add offset_s, peak_ncc and peak_ratio columns.")},
-        {QStringLiteral("json"), tr("Single pair: print a JSON object.")},
+        {QStringLiteral("arkit-key-pattern"), Text::tr("The ARKit side's pattern when it differs from --key-pattern."), QStringLiteral("REGEX")},
+        {QStringLiteral("export-aligned"), Text::tr("Also write the paper's corrected pairs (ground_truth/ and au/ CSVs; outliers skipped)."), QStringLiteral("DIR")},
+        {QStringLiteral("confidence"), Text::tr("Batch: add offset_s, peak_ncc and peak_ratio columns.")},
+        {QStringLiteral("json"), Text::tr("Single pair: print a JSON object.")},
     });
     cli::addBatchOptions(parser);
     cli::parseOrExit(parser, QStringLiteral("lag"),
-                     tr("Measures the lag between an OpenFace AU track and an ARKit track by cross-correlation "
+                     Text::tr("Measures the lag between an OpenFace AU track and an ARKit track by cross-correlation "
                         "(AU26_r/5 against jawOpen by default), as the paper does (--method paper) or with the "
                         "better methods beside it. One pair: --openface and --arkit. A data set: --openface-dir, "
                         "--arkit-dir and --out, pairing files by key."),
@@ -219,11 +219,11 @@ int run(const QStringList &args)
     const bool single = parser.isSet(QStringLiteral("openface")) || parser.isSet(QStringLiteral("arkit"));
     const bool batch = parser.isSet(QStringLiteral("openface-dir")) || parser.isSet(QStringLiteral("arkit-dir"));
     if (single == batch)
-        throw cli::UsageError(tr("give either --openface and --arkit, or --openface-dir, --arkit-dir and --out"));
+        throw cli::UsageError(Text::tr("give either --openface and --arkit, or --openface-dir, --arkit-dir and --out"));
     if (single && !(parser.isSet(QStringLiteral("openface")) && parser.isSet(QStringLiteral("arkit"))))
-        throw cli::UsageError(tr("--openface and --arkit go together"));
+        throw cli::UsageError(Text::tr("--openface and --arkit go together"));
     if (batch && !(parser.isSet(QStringLiteral("openface-dir")) && parser.isSet(QStringLiteral("arkit-dir"))))
-        throw cli::UsageError(tr("--openface-dir and --arkit-dir go together"));
+        throw cli::UsageError(Text::tr("--openface-dir and --arkit-dir go together"));
     return single ? runSingle(parser, options) : runBatch(parser, options);
 }
 

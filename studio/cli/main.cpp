@@ -1,6 +1,7 @@
 // aubs: the command line of aubs-studio. Each subcommand is a cmd_<name>.cpp over core.
 
 #include "cli_support.h"
+#include "core/i18n/translators.h"
 #include "core/io/file_error.h"
 
 #include <QCoreApplication>
@@ -16,20 +17,24 @@ using namespace aubs::cli;
 
 namespace {
 
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::cli::Main)
+};
+
 void printUsage()
 {
     std::vector<Command> list = commands();
     std::sort(list.begin(), list.end(), [](const Command &a, const Command &b) { return a.name < b.name; });
-    QString text = QStringLiteral("Usage: aubs <command> [options]\n\n"
-                                  "aubs-studio's command line: inspect, convert, align and measure facial\n"
-                                  "action-unit and ARKit blend-shape data.\n\nCommands:\n");
+    QString text = Text::tr("Usage: aubs <command> [options]\n\n"
+                            "aubs-studio's command line: inspect, convert, align and measure facial\n"
+                            "action-unit and ARKit blend-shape data.\n\nCommands:\n");
     qsizetype width = 0;  // the longest name, so that every summary starts in one column
     for (const Command &c : list)
         width = std::max(width, c.name.size());
     for (const Command &c : list)
         text += QStringLiteral("  %1  %2\n").arg(c.name, -int(width)).arg(c.summary);
-    text += QStringLiteral("\n`aubs <command> --help` describes each command.\n"
-                           "Exit codes: 0 success, 1 internal failure, 2 bad input or usage.\n");
+    text += Text::tr("\n`aubs <command> --help` describes each command.\n"
+                     "Exit codes: 0 success, 1 internal failure, 2 bad input or usage.\n");
     std::fputs(text.toUtf8().constData(), stdout);
 }
 
@@ -52,6 +57,8 @@ int main(int argc, char **argv)
 #endif
     QCoreApplication::setApplicationName(QStringLiteral("aubs"));
     QCoreApplication::setApplicationVersion(QStringLiteral(AUBS_VERSION));
+    // Messages follow the locale (LANG=ja_JP.UTF-8: Japanese); the data written never changes.
+    aubs::installTranslators(*app, aubs::systemLanguage());
     const QStringList args = QCoreApplication::arguments();
     if (args.size() < 2 || args[1] == QLatin1String("--help") || args[1] == QLatin1String("-h") ||
         args[1] == QLatin1String("help")) {
@@ -66,7 +73,7 @@ int main(int argc, char **argv)
     const auto &list = commands();
     const auto it = std::find_if(list.begin(), list.end(), [&](const Command &c) { return c.name == name; });
     if (it == list.end()) {
-        printError(QStringLiteral("aubs: unknown command '%1' (see aubs --help)").arg(name));
+        printError(Text::tr("aubs: unknown command '%1' (see aubs --help)").arg(name));
         return kExitBadInput;
     }
     // The subcommand sees "aubs <name>" as its program name, then its own arguments.

@@ -3,6 +3,7 @@
 
 #include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
+#include "test_support.h"
 
 #include <QDir>
 #include <QFile>
@@ -94,7 +95,7 @@ private slots:
     void fullDeviceFailsWithTheReason()
     {
         if (!QFileInfo::exists(QStringLiteral("/dev/full")))
-            QSKIP("no /dev/full on this system");
+            AUBS_SKIP_UNLESS_CI(QStringLiteral("no /dev/full on this system"));
         const QString err = errorOf([] { writeFileAtomically(QStringLiteral("/dev/full"), QByteArray(1 << 16, 'x')); });
         QVERIFY2(err.contains(QStringLiteral("No space left on device")), qPrintable(err));
         struct stat st {};
