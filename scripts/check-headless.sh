@@ -20,8 +20,8 @@ needed="$(readelf -d "$aubs" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')"
 if grep -Ei 'vtk|mpi|libX11|Qt6Gui|Qt6Widgets|Qt6Svg|Qt6OpenGL' <<<"$needed"; then
   fail "$aubs links the libraries above, which the headless build must not"
 fi
-if grep -qi 'vtk' "$build/CMakeCache.txt"; then
-  fail "the headless configure looked for VTK ($build/CMakeCache.txt)"
+if grep -E '^(VTK_DIR|MPI_C_COMPILER|X11_X11_LIB):' "$build/CMakeCache.txt"; then
+  fail "the headless configure looked for VTK, MPI or X11 ($build/CMakeCache.txt, above)"
 fi
 
 set +e

@@ -27,15 +27,20 @@ export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get install -y -qq -o DPkg::Lock::Timeout=600 --no-install-recommends "${debs[@]}" >/dev/null
 trap '$SUDO apt-get remove -y -qq -o DPkg::Lock::Timeout=600 "${targets[@]}" >/dev/null || true' EXIT
 
-/usr/bin/aubs --version | grep -q "aubs " || fail "/usr/bin/aubs --version"
+# Outputs are captured before they are searched: with pipefail, aubs's own exit code (2 for the
+# unknown command) or grep -q closing the pipe early would fail the pipeline.
+out="$(/usr/bin/aubs --version)"
+[[ "$out" == "aubs "* ]] || fail "/usr/bin/aubs --version: $out"
 if [[ " ${targets[*]} " == *" aubs-studio "* ]]; then
   capture=/usr/share/aubs-studio/demo/S07-001.csv
   [[ -f /usr/share/aubs-studio/avatars/ict_arkit_head.glb ]] || fail "the package installed no avatar"
 else
   capture="$root/resources/demo/S07-001.csv"
 fi
-/usr/bin/aubs inspect "$capture" | grep -q livelinkface || fail "/usr/bin/aubs inspect $capture"
-LANG=ja_JP.UTF-8 /usr/bin/aubs frobnicate 2>&1 | grep -q "不明なコマンド" || fail "/usr/bin/aubs does not follow LANG=ja_JP.UTF-8"
+out="$(/usr/bin/aubs inspect "$capture")"
+[[ "$out" == *livelinkface* ]] || fail "/usr/bin/aubs inspect $capture: $out"
+out="$(LANG=ja_JP.UTF-8 /usr/bin/aubs frobnicate 2>&1 || true)"
+[[ "$out" == *"不明なコマンド"* ]] || fail "/usr/bin/aubs does not follow LANG=ja_JP.UTF-8: $out"
 if [[ " ${targets[*]} " == *" aubs-studio "* ]]; then
   shot="$(mktemp --suffix=.png)"
   # From an empty folder, so that nothing but the installed files can be found beside it.
