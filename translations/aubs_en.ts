@@ -2175,6 +2175,57 @@ Predictions: %2</source>
     </message>
 </context>
 <context>
+    <name>aubs::cli::Commands</name>
+    <message>
+        <source>agreement per AU: a FACS coding vs OpenFace, or two coders (kappa, F1, onset/offset)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>automatic annotation tiers to .eaf, .eaf to ELAN-style TSV/CSV, .eaf summary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>per-frame SSIM/PSNR and difference boxes of two videos</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>write a blend-shape track as Live Link Face or the paper&apos;s CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predict blend shapes from OpenFace AUs (GRU checkpoint, manifest or baseline)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>what a file is and holds: format, channels, samples, rate, duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lag between OpenFace AUs and ARKit blend shapes (the paper&apos;s method and better ones)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>combine shard outputs of `aubs metrics --shard` into one result</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the paper&apos;s metrics (RMSE, R2, precision, recall) of predictions vs ground truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>render the avatar offscreen from a track or weights (PNG, folder, video)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>comparison report (HTML + PDF) with plots, tables and provenance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>render the avatar offscreen (not built in: headless build)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>aubs::cli::Main</name>
     <message>
         <source>Usage: aubs &lt;command&gt; [options]

@@ -2173,6 +2173,57 @@ Predictions: %2</source>
     </message>
 </context>
 <context>
+    <name>aubs::cli::Commands</name>
+    <message>
+        <source>agreement per AU: a FACS coding vs OpenFace, or two coders (kappa, F1, onset/offset)</source>
+        <translation>AU ごとの一致度: FACS のコーディングと OpenFace、または 2 人のコーダー（カッパ、F1、開始・終了）</translation>
+    </message>
+    <message>
+        <source>automatic annotation tiers to .eaf, .eaf to ELAN-style TSV/CSV, .eaf summary</source>
+        <translation>自動のアノテーションティアを .eaf へ、.eaf を ELAN 形式の TSV/CSV へ、.eaf の概要</translation>
+    </message>
+    <message>
+        <source>per-frame SSIM/PSNR and difference boxes of two videos</source>
+        <translation>2 本の動画のフレームごとの SSIM/PSNR と差分の枠</translation>
+    </message>
+    <message>
+        <source>write a blend-shape track as Live Link Face or the paper&apos;s CSV</source>
+        <translation>ブレンドシェイプのトラックを Live Link Face または論文の CSV として書き出します</translation>
+    </message>
+    <message>
+        <source>predict blend shapes from OpenFace AUs (GRU checkpoint, manifest or baseline)</source>
+        <translation>OpenFace の AU からブレンドシェイプを予測します（GRU チェックポイント、マニフェスト、ベースライン）</translation>
+    </message>
+    <message>
+        <source>what a file is and holds: format, channels, samples, rate, duration</source>
+        <translation>ファイルが何で何を含むか: 形式、チャンネル、サンプル、レート、長さ</translation>
+    </message>
+    <message>
+        <source>lag between OpenFace AUs and ARKit blend shapes (the paper&apos;s method and better ones)</source>
+        <translation>OpenFace の AU と ARKit ブレンドシェイプのラグ（論文の方法とより良い方法）</translation>
+    </message>
+    <message>
+        <source>combine shard outputs of `aubs metrics --shard` into one result</source>
+        <translation>`aubs metrics --shard` のシャードの出力を 1 つの結果にまとめます</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s metrics (RMSE, R2, precision, recall) of predictions vs ground truth</source>
+        <translation>予測と正解データの論文の指標（RMSE、R2、適合率、再現率）</translation>
+    </message>
+    <message>
+        <source>render the avatar offscreen from a track or weights (PNG, folder, video)</source>
+        <translation>トラックまたは重みからアバターをオフスクリーンで描画します（PNG、フォルダー、動画）</translation>
+    </message>
+    <message>
+        <source>comparison report (HTML + PDF) with plots, tables and provenance</source>
+        <translation>グラフ、表、来歴付きの比較レポート（HTML + PDF）</translation>
+    </message>
+    <message>
+        <source>render the avatar offscreen (not built in: headless build)</source>
+        <translation>アバターをオフスクリーンで描画します（組み込まれていません: ヘッドレスビルド）</translation>
+    </message>
+</context>
+<context>
     <name>aubs::cli::Main</name>
     <message>
         <source>Usage: aubs &lt;command&gt; [options]

@@ -29,13 +29,15 @@ public:
 
 struct Command {
     QString name;
-    QString summary;                              // one line for `aubs --help`
+    QString summary;                              // one line for `aubs --help`, untranslated (see below)
     std::function<int(const QStringList &)> run;  // arguments after the subcommand name
     bool needsGui = false;                        // draws with Qt Gui (e.g. a PDF): main makes a QGuiApplication
 };
 
 const std::vector<Command> &commands();
 
+// The summary is marked QT_TRANSLATE_NOOP("aubs::cli::Commands", "...") where it is registered;
+// `aubs --help` shows its translation (tests/i18n checks that every command's is in the catalogues).
 struct CommandRegistration {
     CommandRegistration(const char *name, const char *summary, std::function<int(const QStringList &)> run,
                         bool needsGui = false);

@@ -136,6 +136,6 @@ int run(const QStringList &args)
     return cli::kExitOk;
 }
 
-const aubs::cli::CommandRegistration reg("agree", "agreement per AU: a FACS coding vs OpenFace, or two coders (kappa, F1, onset/offset)", &run);
+const aubs::cli::CommandRegistration reg("agree", QT_TRANSLATE_NOOP("aubs::cli::Commands", "agreement per AU: a FACS coding vs OpenFace, or two coders (kappa, F1, onset/offset)"), &run);
 
 }  // namespace

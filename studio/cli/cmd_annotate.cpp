@@ -203,6 +203,6 @@ int run(const QStringList &args)
     throw cli::UsageError(Text::tr("unknown action '%1' (auto, export or info)").arg(action));
 }
 
-const aubs::cli::CommandRegistration reg("annotate", "automatic annotation tiers to .eaf, .eaf to ELAN-style TSV/CSV, .eaf summary", &run);
+const aubs::cli::CommandRegistration reg("annotate", QT_TRANSLATE_NOOP("aubs::cli::Commands", "automatic annotation tiers to .eaf, .eaf to ELAN-style TSV/CSV, .eaf summary"), &run);
 
 }  // namespace

@@ -74,7 +74,7 @@ int run(const QStringList &args)
     return kExitOk;
 }
 
-CommandRegistration reg("compare-video", "per-frame SSIM/PSNR and difference boxes of two videos", &run);
+CommandRegistration reg("compare-video", QT_TRANSLATE_NOOP("aubs::cli::Commands", "per-frame SSIM/PSNR and difference boxes of two videos"), &run);
 
 }  // namespace
 }  // namespace aubs::cli

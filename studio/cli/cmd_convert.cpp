@@ -59,6 +59,6 @@ int run(const QStringList &args)
     return cli::kExitOk;
 }
 
-aubs::cli::CommandRegistration reg("convert", "write a blend-shape track as Live Link Face or the paper's CSV", &run);
+aubs::cli::CommandRegistration reg("convert", QT_TRANSLATE_NOOP("aubs::cli::Commands", "write a blend-shape track as Live Link Face or the paper's CSV"), &run);
 
 }  // namespace

@@ -80,6 +80,6 @@ int run(const QStringList &args)
     return r.errors.isEmpty() ? cli::kExitOk : cli::kExitBadInput;
 }
 
-const cli::CommandRegistration reg("infer", "predict blend shapes from OpenFace AUs (GRU checkpoint, manifest or baseline)", &run);
+const cli::CommandRegistration reg("infer", QT_TRANSLATE_NOOP("aubs::cli::Commands", "predict blend shapes from OpenFace AUs (GRU checkpoint, manifest or baseline)"), &run);
 
 }  // namespace

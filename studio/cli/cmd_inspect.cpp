@@ -208,6 +208,6 @@ int run(const QStringList &args)
     return failed ? cli::kExitBadInput : cli::kExitOk;
 }
 
-aubs::cli::CommandRegistration reg("inspect", "what a file is and holds: format, channels, samples, rate, duration", &run);
+aubs::cli::CommandRegistration reg("inspect", QT_TRANSLATE_NOOP("aubs::cli::Commands", "what a file is and holds: format, channels, samples, rate, duration"), &run);
 
 }  // namespace

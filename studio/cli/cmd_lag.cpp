@@ -227,6 +227,6 @@ int run(const QStringList &args)
     return single ? runSingle(parser, options) : runBatch(parser, options);
 }
 
-const aubs::cli::CommandRegistration reg("lag", "lag between OpenFace AUs and ARKit blend shapes (the paper's method and better ones)", &run);
+const aubs::cli::CommandRegistration reg("lag", QT_TRANSLATE_NOOP("aubs::cli::Commands", "lag between OpenFace AUs and ARKit blend shapes (the paper's method and better ones)"), &run);
 
 }  // namespace

@@ -51,7 +51,7 @@ int run(const QStringList &args)
     return kExitOk;
 }
 
-CommandRegistration reg("merge", "combine shard outputs of `aubs metrics --shard` into one result", &run);
+CommandRegistration reg("merge", QT_TRANSLATE_NOOP("aubs::cli::Commands", "combine shard outputs of `aubs metrics --shard` into one result"), &run);
 
 }  // namespace
 }  // namespace aubs::cli

@@ -40,7 +40,7 @@ int run(const QStringList &args)
     return out.result.failures.empty() ? kExitOk : kExitBadInput;
 }
 
-CommandRegistration reg("metrics", "the paper's metrics (RMSE, R2, precision, recall) of predictions vs ground truth", &run);
+CommandRegistration reg("metrics", QT_TRANSLATE_NOOP("aubs::cli::Commands", "the paper's metrics (RMSE, R2, precision, recall) of predictions vs ground truth"), &run);
 
 }  // namespace
 }  // namespace aubs::cli

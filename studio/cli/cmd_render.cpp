@@ -248,7 +248,7 @@ int runGuarded(const QStringList &args)
     }
 }
 
-CommandRegistration reg("render", "render the avatar offscreen from a track or weights (PNG, folder, video)", &runGuarded);
+CommandRegistration reg("render", QT_TRANSLATE_NOOP("aubs::cli::Commands", "render the avatar offscreen from a track or weights (PNG, folder, video)"), &runGuarded);
 
 }  // namespace
 }  // namespace aubs::cli

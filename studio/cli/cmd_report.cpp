@@ -118,7 +118,7 @@ int run(const QStringList &args)
 }
 
 // needsGui: the PDF is drawn with Qt Gui (offscreen platform, no display needed).
-CommandRegistration reg("report", "comparison report (HTML + PDF) with plots, tables and provenance", &run, true);
+CommandRegistration reg("report", QT_TRANSLATE_NOOP("aubs::cli::Commands", "comparison report (HTML + PDF) with plots, tables and provenance"), &run, true);
 
 }  // namespace
 }  // namespace aubs::cli

@@ -32,7 +32,9 @@ void printUsage()
     for (const Command &c : list)
         width = std::max(width, c.name.size());
     for (const Command &c : list)
-        text += QStringLiteral("  %1  %2\n").arg(c.name, -int(width)).arg(c.summary);
+        text += QStringLiteral("  %1  %2\n")
+                    .arg(c.name, -int(width))
+                    .arg(QCoreApplication::translate("aubs::cli::Commands", c.summary.toUtf8().constData()));
     text += Text::tr("\n`aubs <command> --help` describes each command.\n"
                      "Exit codes: 0 success, 1 internal failure, 2 bad input or usage.\n");
     std::fputs(text.toUtf8().constData(), stdout);

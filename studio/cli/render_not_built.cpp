@@ -20,7 +20,7 @@ int run(const QStringList &)
                               "use a build with the studio to render avatars"));
 }
 
-CommandRegistration reg("render", "render the avatar offscreen (not built in: headless build)", &run);
+CommandRegistration reg("render", QT_TRANSLATE_NOOP("aubs::cli::Commands", "render the avatar offscreen (not built in: headless build)"), &run);
 
 }  // namespace
 }  // namespace aubs::cli

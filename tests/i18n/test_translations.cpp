@@ -162,20 +162,27 @@ private slots:
     {
         static const QRegularExpression holder(QStringLiteral("struct\\s+(\\w+)\\s*\\{\\s*Q_DECLARE_TR_FUNCTIONS"));
         // translate("Context", text): lupdate extracts only string literals, so text must be one
-        // the file marks with QT_TRANSLATE_NOOP("Context", ...) (a table of labels).
+        // the sources mark with QT_TRANSLATE_NOOP("Context", ...) (a table of labels, the
+        // commands' summaries).
         static const QRegularExpression forwarding(QStringLiteral("translate\\(\\s*(\"[^\"]*\")\\s*,\\s*[A-Za-z_]"));
-        QSet<QString> holders;
-        QStringList helpers;
+        static const QRegularExpression marked(QStringLiteral("QT_TRANSLATE_NOOP\\(\\s*(\"[^\"]*\")"));
+        QSet<QString> holders, markedContexts;
+        QList<std::pair<QString, QString>> forwarded;  // (file, context)
         for (const QString &path : translatedSources()) {
             QFile f(path);
             QVERIFY2(f.open(QIODevice::ReadOnly), qPrintable(path));
             const QString text = QString::fromUtf8(f.readAll());
             for (auto it = holder.globalMatch(text); it.hasNext();)
                 holders.insert(it.next().captured(1));
+            for (auto it = marked.globalMatch(text); it.hasNext();)
+                markedContexts.insert(it.next().captured(1));
             for (auto it = forwarding.globalMatch(text); it.hasNext();)
-                if (!text.contains(QStringLiteral("QT_TRANSLATE_NOOP(") + it.next().captured(1)))
-                    helpers << path;
+                forwarded.append({path, it.next().captured(1)});
         }
+        QStringList helpers;
+        for (const auto &[path, context] : forwarded)
+            if (!markedContexts.contains(context))
+                helpers << path + QStringLiteral(" (") + context + QLatin1Char(')');
         QVERIFY2(helpers.isEmpty(), qPrintable(QStringLiteral("tr() helpers forwarding a variable to translate(), whose "
                                                               "strings lupdate cannot extract; use Q_DECLARE_TR_FUNCTIONS:\n  ") +
                                                helpers.join(QStringLiteral("\n  "))));
@@ -232,6 +239,30 @@ private slots:
         QCOMPARE(r.exitCode, 2);
         const QString prefix = missing.section(QLatin1String("%1"), 0, 0);
         QVERIFY2(QString::fromUtf8(r.err).contains(prefix), r.err.constData());
+
+        // The commands' summaries in `aubs --help`: each one is in the catalogue, and shown translated.
+        r = aubs::test::runAubs({QStringLiteral("--help")}, 60000, env);
+        QCOMPARE(r.exitCode, 0);
+        const QString japaneseHelp = QString::fromUtf8(r.out);
+        env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
+        r = aubs::test::runAubs({QStringLiteral("--help")}, 60000, env);
+        QCOMPARE(r.exitCode, 0);
+        const QString englishHelp = QString::fromUtf8(r.out);
+        const QString commandsLine = QStringLiteral("Commands:\n");
+        QVERIFY(englishHelp.contains(commandsLine));
+        int summaries = 0;
+        for (const QString &line : englishHelp.section(commandsLine, 1).split(QLatin1Char('\n'))) {
+            if (!line.startsWith(QLatin1String("  ")))
+                break;
+            const QString summary = line.trimmed().section(QRegularExpression(QStringLiteral("\\s{2,}")), 1);
+            const auto it = ja.find({QStringLiteral("aubs::cli::Commands"), summary, {}});
+            QVERIFY2(it != ja.end(), qPrintable(QStringLiteral("the summary of `%1` is not in the catalogues: mark it "
+                                                                "QT_TRANSLATE_NOOP(\"aubs::cli::Commands\", ...)")
+                                                     .arg(line.trimmed().section(QLatin1Char(' '), 0, 0))));
+            QVERIFY2(japaneseHelp.contains(it->second.translation), qPrintable(it->second.translation));
+            ++summaries;
+        }
+        QVERIFY(summaries >= 10);
 
         // And English under the C locale.
         env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
