@@ -33,11 +33,11 @@ QString fmt(double v, int decimals = 4)
     return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("–");
 }
 
-QString withInterval(double v, double lo, double hi)
+QString interval(double lo, double hi)
 {
     if (!std::isfinite(lo) || !std::isfinite(hi))
-        return fmt(v);
-    return QStringLiteral("%1 [%2, %3]").arg(fmt(v), fmt(lo), fmt(hi));
+        return fmt(NAN);
+    return QStringLiteral("%1–%2").arg(fmt(lo), fmt(hi));
 }
 
 std::vector<const RecordingMetrics *> rowsOf(const MetricsRun &run, const QString &set)
@@ -65,22 +65,28 @@ void summarySection(ReportDocument &doc, const MetricsRun &run, const MetricsReq
 {
     doc.heading(tr("Summary"));
     ReportTable t;
+    // One number per cell, the interval on a row of its own: with "value [low, high]" in every
+    // cell the table was twice as wide as the page.
     t.header = {tr("Prediction set"), tr("Average"), tr("Recordings"), tr("Frames")};
     for (Metric m : kRecordingMetrics)
         t.header << metricLabel(m);
     t.numeric = {false, false, true, true, true, true, true, true, true, true};
+    const QString level = QString::number(request.bootstrap.level * 100);
     for (const SetSummary &s : run.summaries) {
-        QStringList row = {s.predictionSet, tr("paper (per recording)"), QString::number(s.all.recordings), QString::number(s.all.frames)};
-        for (Metric m : kRecordingMetrics)
-            row << withInterval(metricValue(s.all.mean, m), metricValue(s.all.ciLow, m), metricValue(s.all.ciHigh, m));
-        t.rows.push_back(row);
-        QStringList fw = {s.predictionSet, tr("frame-weighted"), QString(), QString()};
-        for (Metric m : kRecordingMetrics)
+        QStringList row = {s.predictionSet, tr("paper mean"), QString::number(s.all.recordings), QString::number(s.all.frames)};
+        QStringList ci = {QString(), tr("%1% interval").arg(level), QString(), QString()};
+        QStringList fw = {QString(), tr("frame-weighted"), QString(), QString()};
+        for (Metric m : kRecordingMetrics) {
+            row << fmt(metricValue(s.all.mean, m));
+            ci << interval(metricValue(s.all.ciLow, m), metricValue(s.all.ciHigh, m));
             fw << fmt(metricValue(s.all.frameWeighted, m));
+        }
+        t.rows.push_back(row);
+        t.rows.push_back(ci);
         t.rows.push_back(fw);
     }
-    t.caption = tr("Paper average: the mean over recordings, each counting once, as the paper reports it; brackets: %1% "
-                   "bootstrap interval over recordings (%2 resamples, seed %3). Frame-weighted: each recording weighs by its frames.")
+    t.caption = tr("Paper mean: the mean over recordings, each counting once, as the paper reports it; interval: %1% "
+                   "bootstrap interval of that mean over recordings (%2 resamples, seed %3). Frame-weighted: each recording weighs by its frames.")
                     .arg(request.bootstrap.level * 100)
                     .arg(request.bootstrap.resamples)
                     .arg(request.bootstrap.seed);
@@ -125,12 +131,14 @@ void shapeSection(ReportDocument &doc, const MetricsRun &run)
             c.series.push_back({run.summaries[s].predictionSet, seriesColour(int(s)), values(s, get)});
         return barChartSvg(c);
     };
-    doc.figureRow({{chart(tr("RMSE per blend shape"), tr("RMSE (lower is better)"), [](const Scores &s) { return s.rmse; }, std::nullopt, std::nullopt),
+    doc.figureRow(
+        {{chart(tr("RMSE per blend shape"), tr("RMSE (lower is better)"), [](const Scores &s) { return s.rmse; }, std::nullopt, std::nullopt),
                     tr("Mean over recordings of each shape's RMSE (its frames only).")},
                    {chart(tr("R² per blend shape"), tr("R² (higher is better; clipped at −1)"), [](const Scores &s) { return s.r2; }, -1.0, 1.0),
                     tr("Shapes the ground truth never moves have no R² (no bar).")},
                    {chart(tr("Activation recall per blend shape"), tr("recall"), [](const Scores &s) { return s.recall; }, 0.0, 1.0),
-                    tr("Share of the ground truth's active frames the prediction also activates.")}});
+                    tr("Share of the ground truth's active frames the prediction also activates.")}},
+        3);
     ReportTable t;
     t.header = {tr("Blend shape"), tr("Region")};
     if (perSet.size() > 1)
@@ -170,6 +178,22 @@ QStringList mostMovingShapes(const AlignedPair &a, int n)
     return out;
 }
 
+// |prediction − ground truth|, channels by time bins, the largest in each bin: made bin by bin,
+// because the whole channels x frames matrix of a long recording is larger than the report.
+Eigen::MatrixXd absErrorBins(const AlignedPair &a, int bins)
+{
+    const Eigen::Index frames = a.groundTruth.rows();
+    if (frames <= bins)
+        return (a.prediction - a.groundTruth).cwiseAbs().transpose();
+    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(a.groundTruth.cols(), bins);
+    for (Eigen::Index ch = 0; ch < a.groundTruth.cols(); ++ch)
+        for (Eigen::Index f = 0; f < frames; ++f) {
+            double &cell = out(ch, columnBin(f, frames, bins));
+            cell = std::max(cell, std::abs(a.prediction(f, ch) - a.groundTruth(f, ch)));
+        }
+    return out;
+}
+
 void recordingSection(ReportDocument &doc, const MetricsRequest &request, const MetricsRun &run, const ReportOptions &o,
                       QString &shown)
 {
@@ -184,10 +208,12 @@ void recordingSection(ReportDocument &doc, const MetricsRequest &request, const 
         return;
     }
     doc.heading(tr("Recording %1").arg(shown));
-    const Track gt = readTrack(rows.front()->groundTruthPath);
     std::vector<AlignedPair> aligned;
-    for (const RecordingMetrics *m : rows)
-        aligned.push_back(align(gt, readTrack(m->predictionPath), request.options.align));
+    {
+        const Track gt = readTrack(rows.front()->groundTruthPath);  // freed once aligned
+        for (const RecordingMetrics *m : rows)
+            aligned.push_back(align(gt, readTrack(m->predictionPath), request.options.align));
+    }
     QStringList lines;
     for (const RecordingMetrics *m : rows)
         lines << tr("%1: RMSE %2, R² %3, precision %4, recall %5 over %6 frames")
@@ -224,19 +250,23 @@ void recordingSection(ReportDocument &doc, const MetricsRequest &request, const 
         if (!c.series.empty())
             curves.push_back({lineChartSvg(c), QString()});
     }
-    doc.figureRow(curves);
+    doc.figureRow(curves, 2);
     doc.paragraph(tr("Shapes shown: %1 (%2).").arg(shapes.join(QStringLiteral(", ")),
                                                       o.shapes.isEmpty() ? tr("the four the ground truth moves most") : tr("as asked")));
     const AlignedPair &a = aligned.front();
     Heatmap h;
     h.title = tr("Absolute error |prediction − ground truth| of %1, every blend shape over time").arg(rows.front()->predictionSet);
     h.rows = a.channels;
-    h.values = (a.prediction - a.groundTruth).cwiseAbs().transpose();
+    h.values = absErrorBins(a, heatmapColumns(h));
     h.xStart = a.times.empty() ? 0 : a.times.front();
     h.xEnd = a.times.empty() ? 1 : a.times.back();
     h.xLabel = tr("time (s)");
     h.valueLabel = tr("|error|");
-    doc.figure(heatmapSvg(h), tr("Rows in Live Link Face order (eyes, jaw, mouth, brows, cheeks, nose, tongue); colour scale to the largest error."));
+    const bool binned = a.frames() > heatmapColumns(h);
+    doc.figure(heatmapSvg(h), tr("Rows in Live Link Face order (eyes, jaw, mouth, brows, cheeks, nose, tongue); colour scale to the "
+                                 "largest error.%1")
+                                  .arg(binned ? tr(" Each column is the largest error of its %1 frames.").arg(a.frames() / heatmapColumns(h))
+                                              : QString()));
 }
 
 void recordingsTable(ReportDocument &doc, const MetricsRun &run)

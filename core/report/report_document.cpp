@@ -1,5 +1,7 @@
 #include "core/report/report_document.h"
 
+#include <algorithm>
+
 namespace aubs::report {
 
 void ReportDocument::heading(const QString &text, int level)
@@ -35,10 +37,11 @@ void ReportDocument::figure(QString svg, QString caption)
     blocks.push_back(std::move(b));
 }
 
-void ReportDocument::figureRow(std::vector<ReportFigure> figures)
+void ReportDocument::figureRow(std::vector<ReportFigure> figures, int columns)
 {
     ReportBlock b;
     b.kind = ReportBlock::Kind::FigureRow;
+    b.columns = std::max(1, columns > 0 ? columns : int(figures.size()));
     b.figures = std::move(figures);
     blocks.push_back(std::move(b));
 }
@@ -61,8 +64,9 @@ tr:hover td { background: #fafcff; }
 .caption { color: #555; font-size: 12.5px; margin: 2px 0 14px; max-width: 900px; }
 figure { margin: 10px 0 18px; }
 figure svg { max-width: 100%; height: auto; }
-.row { display: flex; flex-wrap: wrap; gap: 18px; align-items: flex-start; }
-.row figure { margin: 0; flex: 1 1 340px; }
+.row { display: grid; gap: 18px; align-items: start; }
+.row figure { margin: 0; min-width: 0; }
+@media (max-width: 760px) { .row { grid-template-columns: minmax(0, 1fr) !important; } }
 details summary { cursor: pointer; color: #0072B2; margin: 6px 0; }
 code, .mono { font-family: Menlo, Consolas, monospace; font-size: 12px; word-break: break-all; }
 @media print { details { display: block; } h2 { break-after: avoid; } figure, table { break-inside: avoid; } }
@@ -122,7 +126,9 @@ QString toHtml(const ReportDocument &doc)
             h += figureHtml(b.figures.front());
             break;
         case ReportBlock::Kind::FigureRow:
-            h += QStringLiteral("<div class=\"row\">\n");
+            // Equal grid cells: every figure of the row is drawn at one size (a flex row let the
+            // one that wrapped alone grow to the full width).
+            h += QStringLiteral("<div class=\"row\" style=\"grid-template-columns: repeat(%1, minmax(0, 1fr))\">\n").arg(b.columns);
             for (const ReportFigure &f : b.figures)
                 h += figureHtml(f);
             h += QStringLiteral("</div>\n");

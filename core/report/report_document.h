@@ -29,6 +29,7 @@ struct ReportBlock {
     QString text;                       // heading text or paragraph (plain text; escaped on output)
     ReportTable table;
     std::vector<ReportFigure> figures;  // one for Figure, several side by side for FigureRow
+    int columns = 1;                    // FigureRow: figures per line, each line's figures one size
 };
 
 struct ReportDocument {
@@ -40,7 +41,8 @@ struct ReportDocument {
     void paragraph(const QString &text);
     void table(ReportTable t);
     void figure(QString svg, QString caption);
-    void figureRow(std::vector<ReportFigure> figures);
+    // Figures in a grid of `columns` equal cells (0: all on one line), the same in HTML and PDF.
+    void figureRow(std::vector<ReportFigure> figures, int columns = 0);
 };
 
 // One HTML file with its stylesheet inline and no external references.

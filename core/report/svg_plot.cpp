@@ -95,6 +95,68 @@ std::vector<double> niceTicks(double lo, double hi, int count)
     return ticks;
 }
 
+Polyline decimateMinMax(const std::vector<double> &x, const std::vector<double> &y, double x0, double x1, int columns)
+{
+    Polyline out;
+    const size_t n = std::min(x.size(), y.size());
+    const bool reduce = columns > 0 && n > size_t(4) * size_t(columns) && x1 > x0;
+    const double scale = reduce ? columns / (x1 - x0) : 0;
+    auto keep = [&](size_t i) {
+        out.x.push_back(x[i]);
+        out.y.push_back(y[i]);
+    };
+    bool open = false;
+    long long column = 0;
+    size_t first = 0, last = 0, lo = 0, hi = 0;
+    auto flush = [&] {
+        // The extremes in their order in time, without repeating a point.
+        const size_t a = std::min(lo, hi), b = std::max(lo, hi);
+        keep(first);
+        if (a != first)
+            keep(a);
+        if (b != a && b != first)
+            keep(b);
+        if (last != b && last != first)
+            keep(last);
+    };
+    for (size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(y[i]) || !std::isfinite(x[i]))
+            continue;
+        if (!reduce) {
+            keep(i);
+            continue;
+        }
+        const long long c = std::min<long long>(columns - 1, (long long)(std::floor((x[i] - x0) * scale)));  // x1 in the last
+        if (!open || c != column) {
+            if (open)
+                flush();
+            open = true;
+            column = c;
+            first = last = lo = hi = i;
+            continue;
+        }
+        last = i;
+        if (y[i] < y[lo])
+            lo = i;
+        if (y[i] > y[hi])
+            hi = i;
+    }
+    if (open)
+        flush();
+    return out;
+}
+
+Eigen::MatrixXd maxPerColumnBin(const Eigen::MatrixXd &values, int bins)
+{
+    const Eigen::Index cols = values.cols();
+    if (bins <= 0 || cols <= bins)
+        return values;
+    Eigen::MatrixXd out = Eigen::MatrixXd::Constant(values.rows(), bins, -INFINITY);
+    for (Eigen::Index c = 0; c < cols; ++c)
+        out.col(columnBin(c, cols, bins)) = out.col(columnBin(c, cols, bins)).cwiseMax(values.col(c));
+    return out;
+}
+
 QString lineChartSvg(const LineChart &c)
 {
     const double left = 58, right = 14, top = 34, bottom = 40;
@@ -144,12 +206,14 @@ QString lineChartSvg(const LineChart &c)
     svg += text(14, top + ph / 2, c.yLabel, QStringLiteral("middle"),
                 QStringLiteral(" transform=\"rotate(-90 14 %1)\"").arg(num(top + ph / 2)));
     std::vector<std::pair<QString, QString>> entries;
+    // Two columns per CSS pixel: the PDF draws the charts at 2.5 times their size.
+    const int columns = int(std::ceil(2 * pw));
     for (const LineSeries &s : c.series) {
+        const Polyline shown = decimateMinMax(s.x, s.y, x0, x1, columns);
         QString points;
-        points.reserve(int(s.x.size()) * 14);
-        for (size_t i = 0; i < s.x.size(); ++i)
-            if (std::isfinite(s.y[i]))
-                points += num(px(s.x[i])) + QLatin1Char(',') + num(py(s.y[i])) + QLatin1Char(' ');
+        points.reserve(int(shown.x.size()) * 14);
+        for (size_t i = 0; i < shown.x.size(); ++i)
+            points += num(px(shown.x[i])) + QLatin1Char(',') + num(py(shown.y[i])) + QLatin1Char(' ');
         svg += QStringLiteral("<polyline fill=\"none\" stroke=\"%1\" stroke-width=\"1.6\"%2 points=\"%3\"/>\n")
                    .arg(s.colour, s.dashed ? QStringLiteral(" stroke-dasharray=\"5 3\"") : QString(), points.trimmed());
         entries.emplace_back(s.name, s.colour);
@@ -217,7 +281,7 @@ QString imageSvg(const std::vector<unsigned char> &png, int width, int height, c
         svg += text(8, 18, title, QStringLiteral("start"), QStringLiteral(" font-weight=\"bold\""));
     const QString data = QStringLiteral("data:image/png;base64,") +
                          QString::fromLatin1(QByteArray(reinterpret_cast<const char *>(png.data()), qsizetype(png.size())).toBase64());
-    svg += QStringLiteral("<image x=\"0\" y=\"%1\" width=\"%2\" height=\"%3\" xlink:href=\"%4\" href=\"%4\"/>\n")
+    svg += QStringLiteral("<image x=\"0\" y=\"%1\" width=\"%2\" height=\"%3\" xlink:href=\"%4\"/>\n")
                .arg(num(top))
                .arg(width)
                .arg(height)
@@ -225,21 +289,32 @@ QString imageSvg(const std::vector<unsigned char> &png, int width, int height, c
     return svg + QStringLiteral("</svg>\n");
 }
 
+namespace {
+constexpr double kHeatmapLeft = 150, kHeatmapRight = 70;
+}
+
+int heatmapColumns(const Heatmap &m)
+{
+    return std::max(1, int(std::ceil(m.width - kHeatmapLeft - kHeatmapRight)));
+}
+
 QString heatmapSvg(const Heatmap &m)
 {
-    const double left = 150, right = 70, top = 34, bottom = 40, rowH = 11;
-    const int rows = int(m.values.rows()), cols = int(m.values.cols());
-    const double ph = rowH * rows, pw = m.width - left - right, height = top + ph + bottom;
+    const double left = kHeatmapLeft, right = kHeatmapRight, top = 34, bottom = 40, rowH = 11;
+    const double pw = m.width - left - right;
+    const Eigen::MatrixXd values = maxPerColumnBin(m.values, heatmapColumns(m));
+    const int rows = int(values.rows()), cols = int(values.cols());
+    const double ph = rowH * rows, height = top + ph + bottom;
     double maxV = m.maxValue;
     if (maxV <= 0)
-        maxV = rows && cols ? m.values.maxCoeff() : 1.0;
+        maxV = rows && cols ? values.maxCoeff() : 1.0;
     if (!(maxV > 0))
         maxV = 1;
     // One pixel per cell, in viridis.
     cv::Mat gray(std::max(1, rows), std::max(1, cols), CV_8UC1, cv::Scalar(0));
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c)
-            gray.at<uchar>(r, c) = uchar(std::clamp(m.values(r, c) / maxV, 0.0, 1.0) * 255.0 + 0.5);
+            gray.at<uchar>(r, c) = uchar(std::clamp(values(r, c) / maxV, 0.0, 1.0) * 255.0 + 0.5);
     cv::Mat colour, bar(256, 1, CV_8UC1), barColour;
     cv::applyColorMap(gray, colour, cv::COLORMAP_VIRIDIS);
     // Qt Svg (the PDF) ignores image-rendering and smooths an upscaled image, blurring cells
@@ -252,14 +327,16 @@ QString heatmapSvg(const Heatmap &m)
     cv::applyColorMap(bar, barColour, cv::COLORMAP_VIRIDIS);
     auto png = [](const cv::Mat &img) {
         std::vector<uchar> buf;
-        cv::imencode(".png", img, buf);
+        // zlib's default strategy, not OpenCV's run-length one: the enlarged cells repeat each
+        // row many times, and only the default finds the previous row to refer to (20x smaller).
+        cv::imencode(".png", img, buf, {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_DEFAULT});
         return QStringLiteral("data:image/png;base64,") +
                QString::fromLatin1(QByteArray(reinterpret_cast<const char *>(buf.data()), qsizetype(buf.size())).toBase64());
     };
     QString svg = header(m.width, height);
     svg += text(8, 18, m.title, QStringLiteral("start"), QStringLiteral(" font-weight=\"bold\""));
     svg += QStringLiteral("<image x=\"%1\" y=\"%2\" width=\"%3\" height=\"%4\" preserveAspectRatio=\"none\" "
-                          "style=\"image-rendering:pixelated\" xlink:href=\"%5\" href=\"%5\"/>\n")
+                          "style=\"image-rendering:pixelated\" xlink:href=\"%5\"/>\n")
                .arg(num(left), num(top), num(pw), num(ph), png(colour));
     for (int r = 0; r < rows; ++r)
         svg += text(left - 6, top + r * rowH + rowH - 2, m.rows[r], QStringLiteral("end"), QStringLiteral(" font-size=\"9.5\""));
@@ -276,7 +353,7 @@ QString heatmapSvg(const Heatmap &m)
     svg += text(left + pw / 2, height - 6, m.xLabel, QStringLiteral("middle"));
     // Colour bar with its scale.
     const double bx = left + pw + 14;
-    svg += QStringLiteral("<image x=\"%1\" y=\"%2\" width=\"12\" height=\"%3\" preserveAspectRatio=\"none\" xlink:href=\"%4\" href=\"%4\"/>\n")
+    svg += QStringLiteral("<image x=\"%1\" y=\"%2\" width=\"12\" height=\"%3\" preserveAspectRatio=\"none\" xlink:href=\"%4\"/>\n")
                .arg(num(bx), num(top), num(ph), png(barColour));
     const std::vector<double> vt = niceTicks(0, maxV, 4);
     const double vstep = vt.size() > 1 ? vt[1] - vt[0] : maxV;

@@ -69,6 +69,12 @@ int run(const QStringList &args)
     if (!parser.isSet(QStringLiteral("out")))
         throw UsageError(QStringLiteral("--out FILE.html is required"));
     const QString out = parser.value(QStringLiteral("out"));
+    // The report's folder is made now, not found missing after the metrics run (minutes on a data set).
+    const QFileInfo outInfo(out);
+    if (outInfo.isDir())
+        throw UsageError(QStringLiteral("--out %1 is a folder: give the HTML file to write, e.g. %1/report.html").arg(out));
+    if (!QDir().mkpath(outInfo.absolutePath()))
+        throw FileError(out, QStringLiteral("cannot create its folder %1").arg(outInfo.absolutePath()));
     const metrics::MetricsRequest request = metricsRequest(parser);
     report::ReportOptions options;
     if (parser.isSet(QStringLiteral("title")))

@@ -26,9 +26,27 @@ QImage renderSvg(const QString &svg)
     return image;
 }
 
+// A cell as the PDF wraps it: the document wraps at word boundaries only (never "Recordin|gs"),
+// so a long word such as a path or a SHA-256 gets break opportunities (zero-width spaces) after
+// its separators and every 16 characters, or it would push the table past the page's edge.
+QString cellText(const QString &text)
+{
+    QString out;
+    int run = 0;
+    for (const QChar c : text) {
+        out += c;
+        run = c.isSpace() ? 0 : run + 1;
+        if (run >= 16 || (run > 1 && (c == QLatin1Char('/') || c == QLatin1Char('_') || c == QLatin1Char('!')))) {
+            out += QChar(0x200B);
+            run = 0;
+        }
+    }
+    return out.toHtmlEscaped();
+}
+
 QString tableHtml(const report::ReportTable &t)
 {
-    QString h = QStringLiteral("<table border=\"0.4\" cellspacing=\"0\" cellpadding=\"2\" width=\"100%\" style=\"border-color:#bbb\"><tr>");
+    QString h = QStringLiteral("<table border=\"0.4\" cellspacing=\"0\" cellpadding=\"2\" width=\"100%\" style=\"border-color:#bbb; font-size:7pt\"><tr>");
     for (int c = 0; c < t.header.size(); ++c)
         h += QStringLiteral("<th bgcolor=\"#eef2f6\" align=\"%1\">%2</th>")
                  .arg(size_t(c) < t.numeric.size() && t.numeric[size_t(c)] ? QStringLiteral("right") : QStringLiteral("left"),
@@ -36,10 +54,11 @@ QString tableHtml(const report::ReportTable &t)
     h += QStringLiteral("</tr>");
     for (const QStringList &row : t.rows) {
         h += QStringLiteral("<tr>");
-        for (int c = 0; c < row.size(); ++c)
+        for (int c = 0; c < row.size(); ++c) {
+            const bool numeric = size_t(c) < t.numeric.size() && t.numeric[size_t(c)];
             h += QStringLiteral("<td align=\"%1\">%2</td>")
-                     .arg(size_t(c) < t.numeric.size() && t.numeric[size_t(c)] ? QStringLiteral("right") : QStringLiteral("left"),
-                          row[c].toHtmlEscaped());
+                     .arg(numeric ? QStringLiteral("right") : QStringLiteral("left"), numeric ? row[c].toHtmlEscaped() : cellText(row[c]));
+        }
         h += QStringLiteral("</tr>");
     }
     h += QStringLiteral("</table>");
@@ -72,6 +91,9 @@ void writeReportPdf(const report::ReportDocument &doc, const QString &path)
     QFont font(QStringLiteral("Helvetica"));
     font.setPointSizeF(8);
     text.setDefaultFont(font);
+    QTextOption wrapping = text.defaultTextOption();
+    wrapping.setWrapMode(QTextOption::WordWrap);
+    text.setDefaultTextOption(wrapping);
     // Image sizes in the document are CSS pixels (1/96 inch).
     const double textWidthPx =
         (writer.pageLayout().paintRect(QPageLayout::Point).width() - 2 * kPrintMarginPoints) * 96.0 / 72.0;
@@ -106,8 +128,7 @@ void writeReportPdf(const report::ReportDocument &doc, const QString &path)
             html += QStringLiteral("<p>%1</p>").arg(figureHtml(b.figures.front(), 1.0));
             break;
         case report::ReportBlock::Kind::FigureRow: {
-            // Two per line; a row of three bar charts keeps three across (they are narrow).
-            const int perLine = b.figures.size() >= 3 && b.figures.size() % 3 == 0 ? 3 : 2;
+            const int perLine = b.columns;
             html += QStringLiteral("<table width=\"100%\" cellspacing=\"0\" cellpadding=\"0\">");
             for (size_t i = 0; i < b.figures.size(); i += size_t(perLine)) {
                 html += QStringLiteral("<tr>");

@@ -4,6 +4,7 @@
 
 #include <QTest>
 #include <QXmlStreamReader>
+#include <algorithm>
 #include <cmath>
 
 using namespace aubs::report;
@@ -48,6 +49,57 @@ private slots:
         QCOMPARE(count(svg, "polyline"), 2);
         QVERIFY(svg.contains("jawOpen &lt;&amp;&gt;"));
         QVERIFY(svg.contains("stroke-dasharray"));
+    }
+
+    // A million samples drawn in a chart a few hundred pixels wide: a bounded polyline that still
+    // holds the one-sample spike and dip (min/max per pixel column), in time order.
+    void decimationKeepsExtremesAndStaysBounded()
+    {
+        const size_t n = 1'000'000;
+        std::vector<double> x(n), y(n);
+        for (size_t i = 0; i < n; ++i) {
+            x[i] = double(i) / 60.0;
+            y[i] = 0.3 + 0.1 * std::sin(double(i) * 0.01);
+        }
+        y[123'457] = 0.95;
+        y[876'543] = 0.01;
+        const Polyline p = decimateMinMax(x, y, x.front(), x.back(), 1000);
+        QVERIFY(p.x.size() <= 4000);
+        QVERIFY(p.x.size() >= 1000);
+        QCOMPARE(*std::max_element(p.y.begin(), p.y.end()), 0.95);
+        QCOMPARE(*std::min_element(p.y.begin(), p.y.end()), 0.01);
+        QVERIFY(std::is_sorted(p.x.begin(), p.x.end()));
+        QCOMPARE(p.x.front(), x.front());
+        QCOMPARE(p.x.back(), x.back());
+
+        LineChart c;
+        c.width = 560;
+        c.series.push_back({"ground truth", kGroundTruthColour, x, y});
+        const QString svg = lineChartSvg(c);
+        QVERIFY2(svg.size() < 120'000, qPrintable(QString::number(svg.size())));
+        QCOMPARE(count(svg, "polyline"), 1);
+    }
+
+    void shortSeriesAreDrawnWhole()
+    {
+        const Polyline p = decimateMinMax({0, 1, 2, 3}, {0.1, std::nan(""), 0.3, 0.2}, 0, 3, 1000);
+        QCOMPARE(p.y, (std::vector<double>{0.1, 0.3, 0.2}));  // the NaN left out, nothing else
+    }
+
+    void heatmapBinsKeepTheLargestValue()
+    {
+        Eigen::MatrixXd v = Eigen::MatrixXd::Constant(2, 10, 0.1);
+        v(1, 7) = 0.9;
+        const Eigen::MatrixXd b = maxPerColumnBin(v, 5);
+        QCOMPARE(b.cols(), Eigen::Index(5));
+        QCOMPARE(b(1, 3), 0.9);
+        QCOMPARE(b(0, 3), 0.1);
+        QCOMPARE(maxPerColumnBin(v, 20).cols(), Eigen::Index(10));  // fewer columns than bins: unchanged
+
+        Heatmap h;
+        h.rows = {"a", "b"};
+        h.values = Eigen::MatrixXd::Random(2, 200'000).cwiseAbs();
+        QVERIFY(heatmapSvg(h).size() < 1'500'000);
     }
 
     void barChartTicksShowQuarterSteps()
