@@ -1,7 +1,8 @@
 // aubs-studio: the application. Command line:
 //   aubs-studio [--demo] [--open PROJECT_OR_FILE...] [--seek SECONDS] [--size WxH]
 //               [--screenshot FILE.png] [--lang en|ja] [--dataset FOLDER] [--raise PANEL...] [FILES...]
-// --screenshot renders the window as it would appear (after the video frames are decoded) and exits.
+// --screenshot renders the window as it would appear (after the video frames are decoded) and exits;
+// --help and --version answer without a display.
 #include "autosave.h"
 #include "language.h"
 #include "main_window.h"
@@ -53,41 +54,64 @@ void startTestEditLoop(aubs::studio::MainWindow &window, const QString &mode)
     timer->start(0);
 }
 
+// The studio's command line, declared once: parsed first without a display, then by the
+// application.
+struct StudioOptions {
+    QCommandLineOption demo{QStringLiteral("demo"), QStringLiteral("Open the bundled demo.")};
+    QCommandLineOption open{QStringLiteral("open"), QStringLiteral("Open a project or add a file (repeatable)."), QStringLiteral("path")};
+    QCommandLineOption seek{QStringLiteral("seek"), QStringLiteral("Put the time cursor at this clock time."), QStringLiteral("seconds")};
+    QCommandLineOption size{QStringLiteral("size"), QStringLiteral("Window size, e.g. 1600x1000."), QStringLiteral("WxH")};
+    QCommandLineOption shot{QStringLiteral("screenshot"), QStringLiteral("Save the window as PNG and exit."), QStringLiteral("file.png")};
+    QCommandLineOption lang{QStringLiteral("lang"), QStringLiteral("Interface language (en, ja)."), QStringLiteral("code")};
+    QCommandLineOption channels{QStringLiteral("channels"),
+                                QStringLiteral("Comma-separated channels to plot, or \"all\" for the 52 blend shapes."),
+                                QStringLiteral("list")};
+    QCommandLineOption dataset{QStringLiteral("dataset"),
+                               QStringLiteral("Open a data set folder in the dataset panel (ground truth beside prediction folders)."),
+                               QStringLiteral("folder")};
+    QCommandLineOption raise{QStringLiteral("raise"), QStringLiteral("Bring a panel to the front of its tab group (repeatable)."),
+                             QStringLiteral("panel")};
+
+    void addTo(QCommandLineParser &parser) const
+    {
+        parser.setApplicationDescription(QStringLiteral("A studio for research on facial action units and ARKit blend shapes."));
+        parser.addHelpOption();
+        parser.addVersionOption();
+        parser.addOptions({demo, open, seek, size, shot, lang, channels, dataset, raise});
+        parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Projects or files to open."), QStringLiteral("[files...]"));
+    }
+};
+
+void nameApplication()
+{
+    QCoreApplication::setApplicationName(QStringLiteral("aubs-studio"));
+    QCoreApplication::setOrganizationName(QStringLiteral("aubs-studio"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(AUBS_VERSION));
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
 {
+    const StudioOptions o;
+    {
+        // --help, --version and an unknown option are answered here, by a QCoreApplication: a
+        // QApplication needs a display and over SSH fails with a Qt platform-plugin error first.
+        QCoreApplication core(argc, argv);
+        nameApplication();
+        QCommandLineParser early;
+        o.addTo(early);
+        early.process(core);  // prints and exits for --help, --version and bad options
+    }
     // VTK's OpenGL 3.2 core context must be the default before any GL widget exists.
     QSurfaceFormat::setDefaultFormat(aubs::VtkGlWidget::vtkSurfaceFormat());
     QApplication app(argc, argv);
-    QApplication::setApplicationName(QStringLiteral("aubs-studio"));
-    QApplication::setOrganizationName(QStringLiteral("aubs-studio"));
-    QApplication::setApplicationVersion(QStringLiteral(AUBS_VERSION));
+    nameApplication();
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("A studio for research on facial action units and ARKit blend shapes."));
-    parser.addHelpOption();
-    parser.addVersionOption();
-    const QCommandLineOption demo(QStringLiteral("demo"), QStringLiteral("Open the bundled demo."));
-    const QCommandLineOption open(QStringLiteral("open"), QStringLiteral("Open a project or add a file (repeatable)."),
-                                  QStringLiteral("path"));
-    const QCommandLineOption seek(QStringLiteral("seek"), QStringLiteral("Put the time cursor at this clock time."),
-                                  QStringLiteral("seconds"));
-    const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size, e.g. 1600x1000."), QStringLiteral("WxH"));
-    const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Save the window as PNG and exit."),
-                                  QStringLiteral("file.png"));
-    const QCommandLineOption lang(QStringLiteral("lang"), QStringLiteral("Interface language (en, ja)."), QStringLiteral("code"));
-    const QCommandLineOption channels(QStringLiteral("channels"),
-                                      QStringLiteral("Comma-separated channels to plot, or \"all\" for the 52 blend shapes."),
-                                      QStringLiteral("list"));
-    const QCommandLineOption dataset(QStringLiteral("dataset"),
-                                     QStringLiteral("Open a data set folder in the dataset panel (ground truth beside prediction folders)."),
-                                     QStringLiteral("folder"));
-    const QCommandLineOption raise(QStringLiteral("raise"), QStringLiteral("Bring a panel to the front of its tab group (repeatable)."),
-                                   QStringLiteral("panel"));
-    parser.addOptions({demo, open, seek, size, shot, lang, channels, dataset, raise});
-    parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Projects or files to open."), QStringLiteral("[files...]"));
+    o.addTo(parser);
     parser.process(app);
+    const auto &[demo, open, seek, size, shot, lang, channels, dataset, raise] = o;
 
     if (parser.isSet(lang) && !aubs::studio::availableLanguages().contains(parser.value(lang)))
         return fail(QStringLiteral("--lang: expected one of %1").arg(aubs::studio::availableLanguages().join(", ")));

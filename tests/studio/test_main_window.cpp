@@ -13,6 +13,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <tuple>
 #include <qcustomplot.h>
 
 using namespace aubs;
@@ -203,6 +204,33 @@ private slots:
         };
         const double xa = redColumn(a, curvesArea), xb = redColumn(b, curvesArea);
         QVERIFY2(xa > 0 && xb > xa + 100, qPrintable(QString("%1 -> %2").arg(xa).arg(xb)));
+    }
+
+    // As over SSH: no display and no platform chosen. --help and --version answer; a bad option
+    // is named; none of them reaches the Qt platform plugin (which would fail without a display).
+    void helpAndVersionNeedNoDisplay()
+    {
+        auto run = [](const QStringList &args) {
+            QProcess p;
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.remove("DISPLAY");
+            env.remove("WAYLAND_DISPLAY");
+            env.remove("QT_QPA_PLATFORM");
+            p.setProcessEnvironment(env);
+            p.start(AUBS_STUDIO_EXE, args);
+            p.waitForFinished(30000);
+            return std::tuple{p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+        };
+        const auto [helpCode, help, helpErr] = run({"--help"});
+        QCOMPARE(helpCode, 0);
+        QVERIFY2(help.contains("--screenshot") && help.contains("--demo"), help.constData());
+        QVERIFY2(!helpErr.contains("platform"), helpErr.constData());
+        const auto [versionCode, version, versionErr] = run({"--version"});
+        QCOMPARE(versionCode, 0);
+        QVERIFY2(version.contains("aubs-studio " AUBS_VERSION), version.constData());
+        const auto [badCode, bad, badErr] = run({"--no-such-option"});
+        QVERIFY(badCode != 0);
+        QVERIFY2(badErr.contains("no-such-option") && !badErr.contains("platform"), badErr.constData());
     }
 };
 
