@@ -2,6 +2,7 @@
 # core/render (aubs_render) and widgets/avatar draw with VTK.
 target_sources(aubs_core PRIVATE
   avatar_model.cpp
+  avatar_summary.cpp
   bundled_avatar.cpp
   gltf_accessor.cpp
   gltf_loader.cpp

@@ -71,6 +71,16 @@ struct Avatar {
 
     // Axis-aligned bounds of all rest positions in world space.
     Eigen::AlignedBox3f bounds() const;
+    // The head, where the camera looks by default: the world bounds of the meshes that carry ARKit
+    // morph targets (a Ready Player Me figure's head, teeth and eyes; the bundled head whole).
+    // When those meshes are the whole figure (one mesh for everything), the vertices the ARKit
+    // targets move, grown up to the crown. All of bounds() when no target maps to ARKit.
+    Eigen::AlignedBox3f faceBounds() const;
+    // True for a figure rather than a head: its face bounds are under half its height. Only the
+    // meshes with ARKit targets then turn with the head (not the body below the neck).
+    bool isFigure() const;
+    // Whether mesh m carries at least one morph target mapped to ARKit.
+    bool meshHasArkitTargets(int m) const;
     int vertexCount() const;
 };
 

@@ -24,6 +24,7 @@ using avatar::FacePose;
 struct AvatarScene::Part {
     int node = 0, mesh = 0, primitive = 0;
     int eye = -1;  // 0 left, 1 right
+    bool turnsWithHead = true;
     Eigen::Vector3f eyeCentre = Eigen::Vector3f::Zero();
     uint64_t version = 0;
     vtkSmartPointer<vtkFloatArray> points, normals, errors;
@@ -185,7 +186,11 @@ AvatarScene::AvatarScene(const Avatar &avatar) : m_avatar(avatar), m_evaluator(a
             m_parts.push_back(std::move(part));
         }
     }
-    const Eigen::AlignedBox3f box = avatar.bounds();
+    // The neck of the head (a figure's head, not its whole body).
+    const Eigen::AlignedBox3f box = avatar.faceBounds();
+    if (avatar.isFigure())
+        for (const auto &p : m_parts)
+            p->turnsWithHead = p->eye >= 0 || avatar.meshHasArkitTargets(p->mesh);
     m_headPivot = box.isEmpty() ? Eigen::Vector3f::Zero()
                                 : Eigen::Vector3f(box.center().x(), box.min().y() + 0.2f * box.sizes().y(), box.center().z());
     m_errorColours = vtkSmartPointer<vtkLookupTable>::New();
@@ -232,7 +237,8 @@ void AvatarScene::updateTransforms()
 {
     const Eigen::Affine3f head = rotationAbout(m_headPivot, headRotation(m_pose.headYaw, m_pose.headPitch, m_pose.headRoll));
     for (const auto &p : m_parts) {
-        Eigen::Affine3f t = head;
+        // A figure's body stays put while its head turns; a head model turns whole.
+        Eigen::Affine3f t = p->turnsWithHead ? head : Eigen::Affine3f::Identity();
         if (p->eye >= 0) {
             float yaw = 0.f, pitch = 0.f;
             avatar::eyeAngles(m_pose, p->eye == 0, yaw, pitch);

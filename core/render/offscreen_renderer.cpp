@@ -145,7 +145,14 @@ AvatarScene &OffscreenRenderer::scene(int index)
 
 void OffscreenRenderer::setCameraPreset(CameraPreset preset)
 {
-    placeCamera(m_vtk->camera, m_scenes.front()->avatar().bounds(), preset, double(m_viewWidth) / m_viewHeight);
+    m_preset = preset;
+    frameAvatar(m_vtk->camera, m_scenes.front()->avatar(), preset, m_framing, double(m_viewWidth) / m_viewHeight);
+}
+
+void OffscreenRenderer::setFraming(Framing framing)
+{
+    m_framing = framing;
+    setCameraPreset(m_preset);
 }
 
 void OffscreenRenderer::setLabels(const QStringList &labels)

@@ -43,6 +43,8 @@ public:
     ~OffscreenRenderer();
 
     void setCameraPreset(CameraPreset preset);
+    // Face (the default) or the whole avatar; keeps the preset.
+    void setFraming(Framing framing);
     // Text drawn at the top left of each shown view (empty: none).
     void setLabels(const QStringList &labels);
     // ErrorOverlay: displacement (model units) shown as full red; <= 0 picks the largest error
@@ -67,6 +69,8 @@ private:
     Layout m_layout;
     int m_viewWidth, m_viewHeight;
     float m_maxError = 0.f;
+    CameraPreset m_preset = CameraPreset::Front;
+    Framing m_framing = Framing::Face;
 };
 
 // The paper's Figure 1: the video frame (scaled to the avatars' height), then the ground-truth

@@ -61,13 +61,30 @@ void setUpRenderer(vtkRenderer *renderer)
     renderer->SetBackground2(0.95, 0.96, 0.97);  // top
 }
 
-void placeCamera(vtkCamera *camera, const Eigen::AlignedBox3f &bounds, CameraPreset preset, double aspect)
+std::optional<Framing> framingFromName(const QString &name)
+{
+    if (name == QLatin1String("face"))
+        return Framing::Face;
+    if (name == QLatin1String("full"))
+        return Framing::Full;
+    return std::nullopt;
+}
+
+void frameAvatar(vtkCamera *camera, const avatar::Avatar &avatar, CameraPreset preset, Framing framing, double aspect)
+{
+    if (framing == Framing::Full)
+        placeCamera(camera, avatar.bounds(), preset, aspect, true);
+    else
+        placeCamera(camera, avatar.faceBounds(), preset, aspect);
+}
+
+void placeCamera(vtkCamera *camera, const Eigen::AlignedBox3f &bounds, CameraPreset preset, double aspect, bool wholeBox)
 {
     if (bounds.isEmpty())
         return;
     const Eigen::Vector3f size = bounds.sizes();
     // A head model runs from the neck to the crown: the face is its upper 70 %, frame that.
-    const float frameHeight = 0.72f * size.y();
+    const float frameHeight = (wholeBox ? 1.04f : 0.72f) * size.y();
     const Eigen::Vector3f focus(bounds.center().x(), bounds.max().y() - 0.5f * frameHeight, bounds.center().z());
     const double angleDeg = preset == CameraPreset::Front ? 0.0 : preset == CameraPreset::ThreeQuarter ? 35.0 : 90.0;
     // Toward the character's right (-x) for the three-quarter and profile views.

@@ -1,8 +1,11 @@
 // aubs inspect: what each file is (detected format) and holds: channels, samples, rate,
-// duration, invalid samples and spans; videos through OpenCV; timecode tables by entries.
+// duration, invalid samples and spans; videos through OpenCV; timecode tables by entries; avatars
+// by meshes and morph targets (core/avatar/avatar_summary.h).
 
 #include "cli_support.h"
 
+#include "core/avatar/avatar_summary.h"
+#include "core/avatar/gltf_loader.h"
 #include "core/io/file_error.h"
 #include "core/io/format.h"
 #include "core/io/timecode_table.h"
@@ -97,6 +100,50 @@ QString wrapped(const QStringList &items, const QString &indent)
     return out + line;
 }
 
+void printAvatarText(const QJsonObject &o)
+{
+    const QString indent(14, QLatin1Char(' '));
+    const auto row = [](const QString &key, const QString &value) {
+        aubs::cli::printLine(QStringLiteral("  %1%2").arg(key, -12).arg(value));
+    };
+    const auto names = [](const QJsonValue &v) {
+        QStringList out;
+        for (const QJsonValue &n : v.toArray())
+            out << n.toString();
+        return out;
+    };
+    const QJsonArray meshes = o.value(QLatin1String("meshes")).toArray();
+    row(tr("meshes"), tr("%1, %2 vertices, %3 triangles, %4 morph targets")
+                          .arg(meshes.size())
+                          .arg(o.value(QLatin1String("vertices")).toInt())
+                          .arg(o.value(QLatin1String("triangles")).toInt())
+                          .arg(o.value(QLatin1String("morph_targets")).toInt()));
+    for (const QJsonValue &m : meshes)
+        row(QString(), tr("%1: %2 vertices, %3 morph targets (%4 ARKit)")
+                           .arg(m[QLatin1String("name")].toString().isEmpty() ? tr("(unnamed)") : m[QLatin1String("name")].toString())
+                           .arg(m[QLatin1String("vertices")].toInt())
+                           .arg(m[QLatin1String("morph_targets")].toInt())
+                           .arg(m[QLatin1String("arkit_targets")].toInt()));
+    const QJsonArray size = o.value(QLatin1String("size")).toArray(), face = o.value(QLatin1String("face_size")).toArray();
+    row(tr("size"), tr("%1 x %2 x %3 (model units); face %4 x %5 x %6%7")
+                        .arg(size[0].toDouble(), 0, 'g', 3).arg(size[1].toDouble(), 0, 'g', 3).arg(size[2].toDouble(), 0, 'g', 3)
+                        .arg(face[0].toDouble(), 0, 'g', 3).arg(face[1].toDouble(), 0, 'g', 3).arg(face[2].toDouble(), 0, 'g', 3)
+                        .arg(o.value(QLatin1String("figure")).toBool() ? tr(": a figure, framed on its face") : QString()));
+    const QStringList missing = names(o.value(QLatin1String("missing_shapes")));
+    row(tr("ARKit"), tr("%1 of 52 shapes driven").arg(o.value(QLatin1String("arkit_shapes")).toInt()));
+    row(tr("missing"), missing.isEmpty() ? tr("none") : wrapped(missing, indent));
+    QStringList renamed;
+    const QJsonObject mapping = o.value(QLatin1String("mapping")).toObject();
+    for (auto it = mapping.begin(); it != mapping.end(); ++it)
+        if (it.key() != it.value().toString())
+            renamed << QStringLiteral("%1 -> %2").arg(it.key(), it.value().toString());
+    row(tr("mapped"), tr("%1 target names%2")
+                          .arg(mapping.size())
+                          .arg(renamed.isEmpty() ? QString() : tr("; renamed: ") + wrapped(renamed, indent)));
+    const QStringList unmapped = names(o.value(QLatin1String("unmapped_targets")));
+    row(tr("unmapped"), unmapped.isEmpty() ? tr("none") : wrapped(unmapped, indent));
+}
+
 void printText(const QJsonObject &o)
 {
     const QString indent(14, QLatin1Char(' '));
@@ -106,6 +153,8 @@ void printText(const QJsonObject &o)
     aubs::cli::printLine(o.value(QLatin1String("path")).toString());
     const QString format = o.value(QLatin1String("format")).toString();
     row(tr("format"), format);
+    if (format == QLatin1String("gltf"))
+        return printAvatarText(o);
     if (format == formatId(Format::TimecodeTable)) {
         row(tr("entries"), QString::number(o.value(QLatin1String("samples")).toInt()));
         for (const QJsonValue &e : o.value(QLatin1String("entries")).toArray())
@@ -151,7 +200,7 @@ void printText(const QJsonObject &o)
 int run(const QStringList &args)
 {
     QCommandLineParser parser;
-    parser.addPositionalArgument(QStringLiteral("files"), tr("Track, video or timecode-table files."), QStringLiteral("FILE..."));
+    parser.addPositionalArgument(QStringLiteral("files"), tr("Track, video, timecode-table or avatar (glTF) files."), QStringLiteral("FILE..."));
     parser.addOption({QStringLiteral("json"), tr("Print a JSON array, one object per file.")});
     parser.addOption({QStringLiteral("format"), tr("Read every file as this format instead of detecting it (%1).")
                                                     .arg(QStringLiteral("openface, livelinkface, plain, emotalk-npy, "
@@ -162,7 +211,8 @@ int run(const QStringList &args)
     cli::parseOrExit(parser, QStringLiteral("inspect"),
                      tr("Reports what each file is and holds: detected format, channels, samples, rate (Hz), duration (s),\n"
                         "invalid samples and their spans (first-last sample index), and what the reader inferred.\n"
-                        "Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be read."),
+                        "Videos: frames, fps, duration and resolution. Avatars (.glb, .gltf): meshes, vertices, morph\n"
+                        "targets, the ARKit shape each drives and which of the 52 none does. Exit 2 when any file cannot be read."),
                      args);
     const QStringList files = parser.positionalArguments();
     if (files.isEmpty())
@@ -181,9 +231,12 @@ int run(const QStringList &args)
     bool failed = false;
     for (const QString &path : files) {
         try {
-            const Format f = forced ? *forced : detectFormat(path);
+            const bool gltf = !forced && avatar::isGltfFile(path);
+            const Format f = forced ? *forced : gltf ? Format::Unknown : detectFormat(path);
             QJsonObject o;
-            if (f == Format::Video)
+            if (gltf)
+                o = avatar::describeAvatar(avatar::loadAvatar(path));
+            else if (f == Format::Video)
                 o = inspectVideo(path);
             else if (f == Format::TimecodeTable)
                 o = inspectTimecodeTable(path);

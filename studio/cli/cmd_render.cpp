@@ -112,14 +112,17 @@ int run(const QStringList &args)
     parser.addOption({QStringLiteral("overlay"), QStringLiteral("Draw each --side-by-side track alone, coloured by its per-vertex displacement from --weights.")});
     parser.addOption({QStringLiteral("max-error"), QStringLiteral("With --overlay: displacement in millimetres shown as full red (default: each frame's largest)."), QStringLiteral("MM")});
     parser.addOption({QStringLiteral("camera"), QStringLiteral("front, three-quarter or profile."), QStringLiteral("PRESET"), QStringLiteral("front")});
+    parser.addOption({QStringLiteral("framing"), QStringLiteral("face (a full-body avatar's head) or full (the whole avatar)."), QStringLiteral("face|full"), QStringLiteral("face")});
     parser.addOption({QStringLiteral("size"), QStringLiteral("Size of each view."), QStringLiteral("WxH"), QStringLiteral("800x800")});
     parser.addOption({QStringLiteral("video"), QStringLiteral("Put this video's frame at the same time left of the avatars (the paper's Figure 1)."), QStringLiteral("FILE")});
     parser.addOption({QStringLiteral("fps"), QStringLiteral("Frame rate of a video output (default: the track's rate)."), QStringLiteral("FPS")});
     parser.addOption({QStringLiteral("out"), QStringLiteral("FILE.png, a folder (one PNG per frame) or VIDEO.mp4/.avi/.mkv."), QStringLiteral("PATH")});
     parseOrExit(parser, QStringLiteral("render"),
                 QStringLiteral("Renders the avatar offscreen (VTK, software OpenGL works) driven by a blend-shape track or by\n"
-                               "--set weights. Needs an X display: on a headless machine run it under xvfb-run.\n"
+                               "--set weights (neither: the neutral pose), framed on its face (--framing full: all of it).\n"
+                               "Needs an X display: on a headless machine run it under xvfb-run.\n"
                                "Examples:\n"
+                               "  aubs render --avatar figure.glb --camera three-quarter --out neutral.png\n"
                                "  aubs render --set jawOpen=1 --set eyeBlinkLeft=1 --out face.png\n"
                                "  aubs render --weights gt.csv --side-by-side pred.csv --time 2.5 --out frame.png\n"
                                "  aubs render --weights gt.csv --side-by-side pred.csv --overlay --frames 0:600 --out error.mp4\n"
@@ -134,14 +137,15 @@ int run(const QStringList &args)
     const auto preset = render::cameraPresetFromName(parser.value(QStringLiteral("camera")));
     if (!preset)
         throw UsageError(QStringLiteral("--camera expects front, three-quarter or profile"));
+    const auto framing = render::framingFromName(parser.value(QStringLiteral("framing")));
+    if (!framing)
+        throw UsageError(QStringLiteral("--framing expects face or full"));
     const QStringList predictionPaths = parser.values(QStringLiteral("side-by-side"));
     const bool overlay = parser.isSet(QStringLiteral("overlay"));
     if ((overlay || !predictionPaths.isEmpty()) && !parser.isSet(QStringLiteral("weights")))
         throw UsageError(QStringLiteral("--side-by-side and --overlay compare with the --weights track: give it"));
     if (overlay && predictionPaths.isEmpty())
         throw UsageError(QStringLiteral("--overlay needs at least one --side-by-side track"));
-    if (!parser.isSet(QStringLiteral("weights")) && sets.empty())
-        throw UsageError(QStringLiteral("give --weights TRACK or at least one --set NAME=VALUE"));
     if (parser.isSet(QStringLiteral("time")) && parser.isSet(QStringLiteral("frames")))
         throw UsageError(QStringLiteral("give either --time or --frames"));
 
@@ -178,6 +182,7 @@ int run(const QStringList &args)
     const int views = std::max<int>(1, int(tracks.size()));
     render::OffscreenRenderer renderer(head, views, width, height,
                                        overlay ? render::Layout::ErrorOverlay : render::Layout::SideBySide);
+    renderer.setFraming(*framing);
     renderer.setCameraPreset(*preset);
     if (overlay) {
         labels.removeFirst();

@@ -10,3 +10,9 @@ vtk_module_autoinit(TARGETS test_avatar_render MODULES VTK::RenderingOpenGL2 VTK
 if(AUBS_BUILD_GUI)
   aubs_add_test(test_avatar_view test_avatar_view.cpp VTK_RENDER LIBS aubs_widgets)
 endif()
+# `aubs inspect` and `aubs render` on a generated full-body figure, as users run them.
+if(TARGET aubs)
+  aubs_add_test(test_avatar_cli test_avatar_cli.cpp VTK_RENDER LIBS aubs_gltf_fixture)
+  target_compile_definitions(test_avatar_cli PRIVATE AUBS_CLI="$<TARGET_FILE:aubs>")
+  add_dependencies(test_avatar_cli aubs)
+endif()

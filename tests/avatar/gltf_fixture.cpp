@@ -59,6 +59,20 @@ FixtureMesh gridMesh(const QString &name, int n)
     return m;
 }
 
+std::vector<FixtureMesh> fullBodyFigure()
+{
+    FixtureMesh body = gridMesh(QStringLiteral("Body"), 10);
+    body.scale = 0.2;  // 1.8 x 1.8
+    body.colour = {0.1, 0.2, 0.9, 1.0};
+    FixtureMesh head = gridMesh(QStringLiteral("Head"), 5);
+    head.scale = 0.05;  // 0.2 x 0.2, centred over the body
+    head.translation = Eigen::Vector3f(0.8f, 1.85f, 0.05f);
+    head.colour = {0.9, 0.05, 0.05, 1.0};
+    head.targets.push_back({QStringLiteral("jawOpen"), {{0, {0, -0.5f, 0}}, {1, {0, -0.5f, 0}}, {2, {0, -0.5f, 0}}}});
+    head.targets.push_back({QStringLiteral("EyeBlink_L"), {{18, {0, -0.2f, 0}}}});
+    return {body, head};
+}
+
 void writeGltf(const QString &path, const std::vector<FixtureMesh> &meshes, bool binary)
 {
     tinygltf::Model m;

@@ -34,6 +34,10 @@ struct FixtureMesh {
 // An n x n vertex grid in the z = 0 plane, spacing 1, two triangles per cell.
 FixtureMesh gridMesh(const QString &name, int n);
 
+// A full-body figure as a Ready Player Me avatar is laid out: a blue body 1.8 units tall without
+// morph targets, and above it a small red head, 0.2 wide, that carries jawOpen and eyeBlinkLeft.
+std::vector<FixtureMesh> fullBodyFigure();
+
 // Writes the meshes as .gltf (embedded buffers) or .glb. A mesh with texcoords gets a 4x4 PNG
 // texture whose top-left pixel is pure red.
 void writeGltf(const QString &path, const std::vector<FixtureMesh> &meshes, bool binary);

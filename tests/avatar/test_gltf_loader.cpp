@@ -232,6 +232,33 @@ private slots:
         }
         QCOMPARE(a.unmappedTargets, QStringList{QStringLiteral("mouthSmile")});
     }
+
+    // A figure's face bounds are its head mesh (the one with ARKit targets), not the figure; a
+    // figure that is one mesh gets the region its targets move, grown to a head.
+    void faceBoundsFindTheHead()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("figure.glb");
+        aubs::test::writeGltf(path, aubs::test::fullBodyFigure(), true);
+        const Avatar a = loadAvatar(path);
+        QVERIFY(a.isFigure());
+        const Eigen::AlignedBox3f face = a.faceBounds();
+        QVERIFY((face.min() - Eigen::Vector3f(0.8f, 1.85f, 0.05f)).norm() < 1e-5f);
+        QVERIFY((face.max() - Eigen::Vector3f(1.0f, 2.05f, 0.05f)).norm() < 1e-5f);
+
+        aubs::test::FixtureMesh one = aubs::test::gridMesh("Everything", 20);
+        one.targets.push_back({"jawOpen", {{18 * 20 + 9, {0, -0.5f, 0}}, {17 * 20 + 10, {0, -0.5f, 0}}}});
+        const QString single = dir.filePath("single.glb");
+        aubs::test::writeGltf(single, {one}, true);
+        const Avatar b = loadAvatar(single);
+        const Eigen::AlignedBox3f moved = b.faceBounds();
+        QVERIFY(moved.sizes().y() < 0.3f * b.bounds().sizes().y());
+        QVERIFY(moved.contains(Eigen::Vector3f(9, 18, 0)) && moved.contains(Eigen::Vector3f(10, 17, 0)));
+        QVERIFY(b.isFigure());
+
+        const Avatar head = loadAvatar(bundledAvatarPath());
+        QVERIFY(!head.isFigure());  // the bundled head turns and is framed as a whole
+    }
 };
 
 QTEST_GUILESS_MAIN(TestGltfLoader)

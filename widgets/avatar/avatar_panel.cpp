@@ -40,6 +40,11 @@ AvatarPanel::AvatarPanel(Session &session, QWidget *parent) : QWidget(parent), m
         const render::CameraPreset p = preset;
         connect(a, &QAction::triggered, m_view, [this, p] { m_view->setCameraPreset(p); });
     }
+    QAction *whole = bar->addAction(tr("Whole figure"));
+    whole->setCheckable(true);
+    whole->setToolTip(tr("Frame the whole avatar instead of its face"));
+    connect(whole, &QAction::toggled, m_view,
+            [this](bool on) { m_view->setFraming(on ? render::Framing::Full : render::Framing::Face); });
     bar->addSeparator();
     auto *modes = new QActionGroup(this);
     QAction *sideBySide = bar->addAction(tr("Side by side"));

@@ -102,8 +102,14 @@ void AvatarView::setCameraPreset(render::CameraPreset preset)
         return;
     const int views = std::max(1, shownViews());
     const double aspect = height() > 0 ? double(width()) / views / height() : 1.0;
-    render::placeCamera(m_camera, m_avatar->bounds(), preset, aspect);
+    render::frameAvatar(m_camera, *m_avatar, preset, m_framing, aspect);
     update();
+}
+
+void AvatarView::setFraming(render::Framing framing)
+{
+    m_framing = framing;
+    setCameraPreset(m_preset);
 }
 
 void AvatarView::setUpScene()

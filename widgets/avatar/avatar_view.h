@@ -51,6 +51,9 @@ public:
     Mode mode() const { return m_mode; }
     void setCameraPreset(render::CameraPreset preset);
     render::CameraPreset cameraPreset() const { return m_preset; }
+    // The face (default: a full-body avatar's head fills the view) or the whole avatar.
+    void setFraming(render::Framing framing);
+    render::Framing framing() const { return m_framing; }
     // Avatars drawn now (overlay mode does not draw the ground truth).
     int shownViews() const;
 
@@ -85,6 +88,7 @@ private:
     vtkSmartPointer<vtkCamera> m_camera;
     Mode m_mode = Mode::SideBySide;
     render::CameraPreset m_preset = render::CameraPreset::Front;
+    render::Framing m_framing = render::Framing::Face;
     QPoint m_lastMouse;
     double m_time = 0.0;
 };
