@@ -1,12 +1,13 @@
 // aubs-studio: the application. Command line:
 //   aubs-studio [--demo] [--open PROJECT_OR_FILE...] [--seek SECONDS] [--size WxH]
-//               [--screenshot FILE.png] [--lang en|ja] [--dataset FOLDER] [--raise PANEL...] [FILES...]
+//               [--screenshot FILE.png] [--lang en|ja] [--dataset FOLDER] [--span A:B] [--raise PANEL...] [FILES...]
 // --screenshot renders the window as it would appear (after the video frames are decoded) and exits;
 // --help and --version answer without a display.
 #include "autosave.h"
 #include "language.h"
 #include "main_window.h"
 #include "widgets/avatar/vtk_gl_widget.h"
+#include "widgets/curves/curves_widget.h"
 #include "widgets/dataset/dataset_panel.h"
 
 #include <QSurfaceFormat>
@@ -18,6 +19,7 @@
 #include <QRegularExpression>
 #include <QTextStream>
 #include <QTimer>
+#include <cmath>
 
 namespace {
 
@@ -69,6 +71,8 @@ struct StudioOptions {
     QCommandLineOption dataset{QStringLiteral("dataset"),
                                QStringLiteral("Open a data set folder in the dataset panel (ground truth beside prediction folders)."),
                                QStringLiteral("folder")};
+    QCommandLineOption span{QStringLiteral("span"), QStringLiteral("Put the curves' A/B cursors at these clock times, e.g. 2.5:4."),
+                            QStringLiteral("A:B")};
     QCommandLineOption raise{QStringLiteral("raise"), QStringLiteral("Bring a panel to the front of its tab group (repeatable)."),
                              QStringLiteral("panel")};
 
@@ -77,7 +81,7 @@ struct StudioOptions {
         parser.setApplicationDescription(QStringLiteral("A studio for research on facial action units and ARKit blend shapes."));
         parser.addHelpOption();
         parser.addVersionOption();
-        parser.addOptions({demo, open, seek, size, shot, lang, channels, dataset, raise});
+        parser.addOptions({demo, open, seek, size, shot, lang, channels, dataset, span, raise});
         parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Projects or files to open."), QStringLiteral("[files...]"));
     }
 };
@@ -111,7 +115,7 @@ int main(int argc, char **argv)
     QCommandLineParser parser;
     o.addTo(parser);
     parser.process(app);
-    const auto &[demo, open, seek, size, shot, lang, channels, dataset, raise] = o;
+    const auto &[demo, open, seek, size, shot, lang, channels, dataset, span, raise] = o;
 
     if (parser.isSet(lang) && !aubs::studio::availableLanguages().contains(parser.value(lang)))
         return fail(QStringLiteral("--lang: expected one of %1").arg(aubs::studio::availableLanguages().join(", ")));
@@ -161,6 +165,18 @@ int main(int argc, char **argv)
         window.session().clock()->setTime(t);
     }
 
+    if (parser.isSet(span)) {
+        const QStringList ab = parser.value(span).split(QLatin1Char(':'));
+        bool okA = false, okB = false;
+        const double a = ab.value(0).toDouble(&okA), b = ab.value(1).toDouble(&okB);
+        if (ab.size() != 2 || !okA || !okB || !std::isfinite(a) || !std::isfinite(b))
+            return fail(QStringLiteral("--span: expected A:B in seconds, e.g. 2.5:4 (got \"%1\")").arg(parser.value(span)));
+        auto *curves = window.findChild<aubs::CurvesWidget *>();
+        if (!curves)
+            return fail(QStringLiteral("--span: the window has no curves panel"));
+        curves->setCursorA(a);
+        curves->setCursorB(b);
+    }
     for (const QString &id : parser.values(raise)) {
         QDockWidget *dock = window.dock(id);
         if (!dock)

@@ -1,6 +1,7 @@
 // Curves: small multiples of the shown channels, pixels on screen, the cursor layer, click to
-// seek, linked time axes, error shading, offsets and invalid samples.
+// seek, linked time axes, error shading, offsets and invalid samples, A/B cursors, difference curves.
 #include "widget_fixtures.h"
+#include "core/metrics/recording_metrics.h"
 #include "widgets/curves/channel_list.h"
 #include "widgets/curves/column_graph.h"
 #include "widgets/curves/curves_widget.h"
@@ -234,6 +235,65 @@ private slots:
         QCOMPARE(m_curves->plotCount(), 5);
         m_session->setShownChannels({});
         QCOMPARE(smile->checkState(0), Qt::Unchecked);
+    }
+
+    // Shift+click sets A, Ctrl+click B; the readout gives Δt, each curve's values at both and
+    // the span's metrics, equal to core/metrics on the same span in time mode (the metrics
+    // panel's path).
+    void spanCursorsReadOutValuesAndMetrics()
+    {
+        m_session->setShownChannels({"jawOpen"});
+        m_curves->setTimeRange(0.0, 10.0);
+        m_curves->plot()->replot();
+        QVERIFY(m_curves->spanReadout().isEmpty());
+        QCPAxisRect *rect = m_curves->plot()->axisRect(0);
+        auto at = [&](double t) { return QPoint(int(rect->axis(QCPAxis::atBottom)->coordToPixel(t)), rect->center().y()); };
+        QTest::mouseClick(m_curves->plot(), Qt::LeftButton, Qt::ShiftModifier, at(2.0));
+        QTest::mouseClick(m_curves->plot(), Qt::LeftButton, Qt::ControlModifier, at(6.0));
+        QVERIFY(m_curves->cursorA() && std::abs(*m_curves->cursorA() - 2.0) < 0.05);
+        QVERIFY(m_curves->cursorB() && std::abs(*m_curves->cursorB() - 6.0) < 0.05);
+        QCOMPARE(m_session->clock()->time(), 0.0);  // setting a cursor does not seek
+
+        m_curves->setCursorA(2.0);
+        m_curves->setCursorB(6.0);
+        const QString text = m_curves->spanReadout();
+        QVERIFY2(text.contains("4.000 s"), qPrintable(text));  // Δt
+        const Track &truth = *m_session->track(0).track;
+        const int c = truth.channelIndex("jawOpen");
+        const double atA = truth.channelData(c)[truth.sampleAtOrBefore(2.0)], atB = truth.channelData(c)[truth.sampleAtOrBefore(6.0)];
+        QVERIFY2(text.contains(QString::number(atA, 'f', 4)) && text.contains(QString::number(atB, 'f', 4)) &&
+                     text.contains(QString::number(atB - atA, 'f', 4)),
+                 qPrintable(text));
+        metrics::MetricOptions o;
+        o.align.mode = metrics::CompareMode::Time;
+        o.align.intervals = {{2.0, std::nextafter(6.0, 0.0)}};  // from A up to B, B excluded, as annotation windows
+        const metrics::RecordingMetrics m = metrics::evaluate(truth, *m_session->track(1).track, o);
+        QVERIFY(m.frames > 200 && m.frames < 260);
+        QVERIFY2(text.contains(QString::number(m.overall.rmse, 'f', 4)) && text.contains(QString::number(m.overall.mae, 'f', 4)) &&
+                     text.contains(QString::number(m.overall.r2, 'f', 3)),
+                 qPrintable(text));
+        // The two dashed lines are on screen, and go with the cursors.
+        QApplication::processEvents();
+        m_curves->clearSpanCursors();
+        QVERIFY(m_curves->spanReadout().isEmpty());
+    }
+
+    // Prediction minus ground truth, on the ground truth's clock, as one more curve of the plot.
+    void differenceCurveIsPredictionMinusTruth()
+    {
+        m_session->setShownChannels({"jawOpen"});
+        const int before = m_curves->graphCount();
+        m_curves->showDifference("jawOpen", true);
+        QCOMPARE(m_curves->graphCount(), before + 1);
+        QCPGraph *difference = m_curves->plot()->graph(m_curves->graphCount() - 1);
+        const Track &truth = *m_session->track(0).track, &model = *m_session->track(1).track;
+        const int c = truth.channelIndex("jawOpen");
+        QCOMPARE(difference->data()->size(), truth.sampleCount());
+        const int i = 123;
+        QCOMPARE(difference->data()->at(i)->key, truth.timeAt(i));
+        QVERIFY(std::abs(difference->data()->at(i)->value - (double(model.channelData(c)[i]) - truth.channelData(c)[i])) < 1e-6);
+        m_curves->showDifference("jawOpen", false);
+        QCOMPARE(m_curves->graphCount(), before);
     }
 };
 

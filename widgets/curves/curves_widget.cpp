@@ -1,8 +1,10 @@
 #include "widgets/curves/curves_widget.h"
 
+#include "core/metrics/alignment.h"
 #include "core/model/vocabulary.h"
 #include "widgets/curves/channel_mime.h"
 #include "widgets/curves/column_graph.h"
+#include "widgets/curves/span_readout.h"
 #include "widgets/session/session.h"
 #include "widgets/session/track_style.h"
 
@@ -66,7 +68,7 @@ QStringList defaultChannels(const Session &session)
 }  // namespace
 
 CurvesWidget::CurvesWidget(Session &session, QWidget *parent)
-    : QWidget(parent), m_session(session), m_plot(new QCustomPlot(this)), m_legend(new QLabel(this))
+    : QWidget(parent), m_session(session), m_plot(new QCustomPlot(this)), m_legend(new QLabel(this)), m_readout(new QLabel(this))
 {
     setAcceptDrops(true);
     m_plot->setAcceptDrops(false);  // drops reach this widget
@@ -87,14 +89,26 @@ CurvesWidget::CurvesWidget(Session &session, QWidget *parent)
     layout->setSpacing(0);
     layout->addWidget(m_legend);
     layout->addWidget(m_plot, 1);
+    m_readout->setTextFormat(Qt::RichText);
+    m_readout->setContentsMargins(6, 2, 6, 2);
+    m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_readout->hide();
+    layout->addWidget(m_readout);
 
     connect(m_plot, &QCustomPlot::mousePress, this, [this](QMouseEvent *e) { m_pressPos = e->position(); });
     connect(m_plot, &QCustomPlot::mouseRelease, this, [this](QMouseEvent *e) {
         if ((e->position() - m_pressPos).manhattanLength() > 4 || e->button() != Qt::LeftButton)
             return;
         const int i = panelAt(e->position());
-        if (i >= 0)
-            m_session.clock()->setTime(m_panels[size_t(i)].rect->axis(QCPAxis::atBottom)->pixelToCoord(e->position().x()));
+        if (i < 0)
+            return;
+        const double t = m_panels[size_t(i)].rect->axis(QCPAxis::atBottom)->pixelToCoord(e->position().x());
+        if (e->modifiers() & Qt::ShiftModifier)
+            setCursorA(t);
+        else if (e->modifiers() & Qt::ControlModifier)
+            setCursorB(t);
+        else
+            m_session.clock()->setTime(t);
     });
     connect(m_plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent *) {
         setTimeRange(m_session.clock()->rangeStart(), m_session.clock()->rangeEnd());
@@ -218,6 +232,8 @@ void CurvesWidget::rebuild()
         addGraphs(panel, panel.channel, false);
         for (const QString &o : panel.overlays)
             addGraphs(panel, o, !sameScale(panel.channel, o));
+        if (m_differences.contains(panel.channel))
+            addDifferenceGraphs(panel);
         if (yr.upper <= yr.lower)
             y->rescale();
 
@@ -227,11 +243,20 @@ void CurvesWidget::rebuild()
         panel.cursor->point1->setAxes(x, y);
         panel.cursor->point2->setAxes(x, y);
         panel.cursor->setPen(QPen(QColor(220, 30, 30), 1.5));
+        for (QCPItemStraightLine **line : {&panel.cursorA, &panel.cursorB}) {
+            *line = new QCPItemStraightLine(m_plot);
+            (*line)->setLayer(m_cursorLayer);
+            (*line)->setClipAxisRect(panel.rect);
+            (*line)->point1->setAxes(x, y);
+            (*line)->point2->setAxes(x, y);
+            (*line)->setPen(QPen(line == &panel.cursorA ? QColor(0, 114, 178) : QColor(213, 94, 0), 1.5, Qt::DashLine));
+        }
         m_panels.push_back(std::move(panel));
     }
     applyShading();
     updateLegend();
     saveViewSettings();
+    updateSpanCursors();
     moveCursor(m_session.clock()->time());
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -312,6 +337,10 @@ void CurvesWidget::setShadeError(bool on)
 
 void CurvesWidget::refreshOffsets(int trackIndex)
 {
+    if (!m_differences.isEmpty()) {
+        rebuild();  // differences depend on every offset: align again
+        return;
+    }
     for (Panel &panel : m_panels)
         for (auto [t, g] : panel.graphs)
             if (t == trackIndex)
@@ -333,6 +362,101 @@ void CurvesWidget::moveCursor(double seconds)
         p.cursor->point1->setCoords(seconds, 0.0);
         p.cursor->point2->setCoords(seconds, 1.0);
     }
+    m_cursorLayer->replot();
+}
+
+// Prediction minus ground truth on the ground truth's clock: core/metrics' time-mode alignment
+// interpolates the prediction at the ground truth's samples (offsets applied), as the metrics do.
+void CurvesWidget::addDifferenceGraphs(Panel &panel)
+{
+    int gtIndex = -1;
+    for (int t = 0; t < m_session.trackCount() && gtIndex < 0; ++t)
+        if (m_session.track(t).role == TrackRole::GroundTruth)
+            gtIndex = t;
+    if (gtIndex < 0)
+        return;
+    const RecordingTrack &gt = m_session.track(gtIndex);
+    if (!gt.track || gt.track->channelIndex(panel.channel) < 0)
+        return;
+    QCPAxis *x = panel.rect->axis(QCPAxis::atBottom), *y = panel.rect->axis(QCPAxis::atLeft);
+    for (int t = 0; t < m_session.trackCount(); ++t) {
+        const RecordingTrack &rt = m_session.track(t);
+        if (rt.role != TrackRole::Prediction || !rt.track || rt.track->channelIndex(panel.channel) < 0)
+            continue;
+        metrics::AlignOptions o;
+        o.mode = metrics::CompareMode::Time;
+        o.predictionOffset = rt.offsetSeconds - gt.offsetSeconds;
+        o.channels = {panel.channel};
+        metrics::AlignedPair a;
+        try {
+            a = metrics::align(*gt.track, *rt.track, o);
+        } catch (const std::invalid_argument &) {
+            continue;  // no common channel after all
+        }
+        QVector<QCPGraphData> data(a.frames());
+        for (int i = 0; i < a.frames(); ++i)
+            data[i] = {a.times[size_t(i)] + gt.offsetSeconds, a.prediction(i, 0) - a.groundTruth(i, 0)};
+        auto *g = new ColumnGraph(x, y);
+        QPen pen(trackColour(m_session, t));
+        pen.setWidthF(1.0);
+        pen.setStyle(Qt::DotLine);
+        g->setPen(pen);
+        g->setName(tr("%1 − ground truth").arg(rt.name));
+        g->setProperty("channel", QStringLiteral("difference"));
+        g->data()->set(data, true);
+        panel.graphs.emplace_back(t, g);
+    }
+    y->setRange(-1.05, 1.05);  // a difference of weights in [0, 1] lies in [-1, 1]
+}
+
+void CurvesWidget::showDifference(const QString &channel, bool on)
+{
+    if (on == m_differences.contains(channel))
+        return;
+    if (on)
+        m_differences.insert(channel);
+    else
+        m_differences.remove(channel);
+    rebuild();
+}
+
+void CurvesWidget::setCursorA(double seconds)
+{
+    m_cursorA = seconds;
+    updateSpanCursors();
+}
+
+void CurvesWidget::setCursorB(double seconds)
+{
+    m_cursorB = seconds;
+    updateSpanCursors();
+}
+
+void CurvesWidget::clearSpanCursors()
+{
+    m_cursorA.reset();
+    m_cursorB.reset();
+    updateSpanCursors();
+}
+
+QString CurvesWidget::spanReadout() const
+{
+    return m_readout->isVisible() || (m_cursorA && m_cursorB) ? m_readout->text() : QString();
+}
+
+void CurvesWidget::updateSpanCursors()
+{
+    for (Panel &p : m_panels)
+        for (auto [line, at] : {std::pair{p.cursorA, m_cursorA}, std::pair{p.cursorB, m_cursorB}}) {
+            line->setVisible(at.has_value());
+            if (at) {
+                line->point1->setCoords(*at, 0.0);
+                line->point2->setCoords(*at, 1.0);
+            }
+        }
+    const bool both = m_cursorA && m_cursorB;
+    m_readout->setText(both ? SpanReadout::html(m_session, *m_cursorA, *m_cursorB, m_session.shownChannels()) : QString());
+    m_readout->setVisible(both);
     m_cursorLayer->replot();
 }
 
@@ -447,7 +571,18 @@ void CurvesWidget::contextMenuEvent(QContextMenuEvent *event)
         });
     }
     if (i >= 0) {
+        const double t = m_panels[size_t(i)].rect->axis(QCPAxis::atBottom)->pixelToCoord(m_plot->mapFrom(this, event->pos()).x());
+        menu.addSeparator();
+        menu.addAction(tr("Set cursor A here (Shift+click)"), this, [this, t] { setCursorA(t); });
+        menu.addAction(tr("Set cursor B here (Ctrl+click)"), this, [this, t] { setCursorB(t); });
+        if (m_cursorA || m_cursorB)
+            menu.addAction(tr("Clear the A/B cursors"), this, &CurvesWidget::clearSpanCursors);
         const QString channel = m_panels[size_t(i)].channel;
+        QAction *difference = menu.addAction(tr("Show prediction − ground truth on %1").arg(channel));
+        difference->setCheckable(true);
+        difference->setChecked(m_differences.contains(channel));
+        connect(difference, &QAction::toggled, this, [this, channel](bool on) { showDifference(channel, on); });
+        menu.addSeparator();
         menu.addAction(tr("Hide %1").arg(channel), this, [this, channel] {
             QStringList shown = m_session.shownChannels();
             shown.removeAll(channel);

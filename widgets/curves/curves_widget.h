@@ -13,10 +13,16 @@
 //   shape) gets the right-hand axis.
 // - Error shading fills between ground truth and each prediction.
 // - Curves are ColumnGraphs: drawn per pixel column, min/max envelope kept (column_graph.h).
+// - A/B cursors (Shift+click sets A, Ctrl+click B, or the context menu): two dashed lines with a
+//   readout of Δt, every curve's value at both and the span's metrics (span_readout.h).
+// - A difference curve per shape on request: each prediction minus the ground truth on the
+//   ground truth's clock (the prediction interpolated at its times by core/metrics' alignment).
 // Samples marked invalid are drawn as gaps (NaN), never as values.
 
 #include <QHash>
+#include <QSet>
 #include <QWidget>
+#include <optional>
 #include <vector>
 
 class QCustomPlot;
@@ -47,6 +53,16 @@ public:
     double visibleTo() const;
     // Adds a channel to the plot showing `onChannel` (on the right-hand axis when scales differ).
     void overlay(const QString &onChannel, const QString &channel);
+    // The A/B cursors (clock seconds); the readout shows once both are set.
+    void setCursorA(double seconds);
+    void setCursorB(double seconds);
+    void clearSpanCursors();
+    std::optional<double> cursorA() const { return m_cursorA; }
+    std::optional<double> cursorB() const { return m_cursorB; }
+    QString spanReadout() const;  // the readout's rich text, empty until both cursors are set
+    // Draws (or removes) prediction minus ground truth on the plot of channel.
+    void showDifference(const QString &channel, bool on);
+    bool showsDifference(const QString &channel) const { return m_differences.contains(channel); }
 
 protected:
     void dragEnterEvent(QDragEnterEvent *event) override;
@@ -59,6 +75,7 @@ private:
         QStringList overlays;
         QCPAxisRect *rect = nullptr;
         QCPItemStraightLine *cursor = nullptr;
+        QCPItemStraightLine *cursorA = nullptr, *cursorB = nullptr;
         std::vector<std::pair<int, ColumnGraph *>> graphs;  // track index, graph
     };
 
@@ -70,6 +87,8 @@ private:
     void applyShading();
     void refreshOffsets(int trackIndex);
     void moveCursor(double seconds);
+    void addDifferenceGraphs(Panel &panel);
+    void updateSpanCursors();
     void syncTimeAxes(const QCPAxisRect *source);
     void updateLegend();
     int panelAt(const QPointF &pos) const;
@@ -77,6 +96,9 @@ private:
     Session &m_session;
     QCustomPlot *m_plot;
     QLabel *m_legend;
+    QLabel *m_readout;
+    std::optional<double> m_cursorA, m_cursorB;
+    QSet<QString> m_differences;  // channels that show prediction minus ground truth
     QCPLayer *m_cursorLayer = nullptr;
     std::vector<Panel> m_panels;
     QHash<QString, QStringList> m_overlays;  // channel -> channels overlaid on its plot
