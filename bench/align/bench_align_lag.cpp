@@ -16,6 +16,7 @@
 #include "core/align/lag_estimator.h"
 #include "core/align/lag_table.h"
 #include "core/model/vocabulary.h"
+#include "bench/peer_process.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -305,6 +306,7 @@ int main(int argc, char **argv)
     const QString signalPath = root.filePath(QStringLiteral("signals.bin"));
     writeSignals(signalPath, recs);
     QProcess py;
+    py.setProcessEnvironment(bench::peerEnvironment());
     py.start(python, {QStringLiteral(AUBS_SOURCE_DIR "/tools/align/bench_lag_scipy.py"), signalPath});
     if (!py.waitForFinished(600000) || py.exitCode() != 0) {
         std::printf("SciPy peer failed (%s): %s\n", qPrintable(python), py.readAllStandardError().constData());
@@ -321,6 +323,7 @@ int main(int argc, char **argv)
         worst = std::max(worst, std::abs(mine[i].maxCorr - c) / std::abs(c));
     }
     std::printf("SciPy (pandas + scipy.signal, as the notebook): %.3f s wall (%.3f CPU s) on 1 thread\n", scipy, scipyCpu);
+    bench::printPeerBlas("SciPy", s);
     std::printf("speed-up on 1 thread: %.1fx wall, %.1fx CPU; identical max_lag %d/%zu, max_corr relative difference <= %.2g\n",
                 scipy / median(one), scipyCpu / median(oneCpu), sameLag, mine.size(), worst);
     return sameLag == int(mine.size()) && worst <= 1e-9 ? 0 : 1;

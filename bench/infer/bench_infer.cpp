@@ -9,6 +9,7 @@
 #include "core/infer/model.h"
 #include "core/infer/prediction.h"
 #include "core/model/vocabulary.h"
+#include "bench/peer_process.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -100,6 +101,7 @@ int main(int argc, char **argv)
         inputs.close();
         std::fprintf(stderr, "running PyTorch (tools/infer/bench_torch.py)...\n");
         QProcess py;
+        py.setProcessEnvironment(bench::peerEnvironment());
         py.setProcessChannelMode(QProcess::ForwardedErrorChannel);
         py.start(parser.value(QStringLiteral("python")),
                  {QStringLiteral(AUBS_SOURCE_DIR "/tools/infer/bench_torch.py"), QStringLiteral("--dir"), dir.path(),
@@ -173,6 +175,8 @@ int main(int argc, char **argv)
     if (torchBest > 0)
         std::printf("\nspeed-up over PyTorch's best batch size (%s): %.2fx (target >= 3x)\n", qPrintable(torchBestBatch),
                     torchBest / cpp);
+    if (!torch.isEmpty())
+        bench::printPeerBlas("PyTorch", torch);
     std::printf("streaming step: aubs mean %.2f us, median %.2f us, p99 %.2f us (target <= 20 us)", mean,
                 steps[steps.size() / 2], steps[steps.size() * 99 / 100]);
     if (torch.contains(QLatin1String("stream_step_us")))

@@ -8,6 +8,7 @@
 #include "core/io/batch_loader.h"
 #include "core/io/format.h"
 #include "generated_files.h"
+#include "bench/peer_process.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -154,12 +155,14 @@ int main(int argc, char **argv)
     std::printf("(load average now: %s)\n", loadAverage().constData());
 
     QProcess py;
+    py.setProcessEnvironment(bench::peerEnvironment());
     const QString script = QStringLiteral(AUBS_SOURCE_DIR "/tools/io/pandas_load.py");
     py.start(pythonPath(args), {script, dir.path()});
     Timing pandas{0, 0};
     if (py.waitForFinished(600000) && py.exitCode() == 0) {
         const QJsonObject o = QJsonDocument::fromJson(py.readAllStandardOutput()).object();
         pandas = {o.value(QStringLiteral("seconds")).toDouble(), o.value(QStringLiteral("cpu_seconds")).toDouble()};
+        bench::printPeerBlas("pandas", o);
         if (o.value(QStringLiteral("rows")).toInteger() != rows)
             std::printf("warning: pandas read %lld rows, aubs %lld\n", o.value(QStringLiteral("rows")).toInteger(), qlonglong(rows));
     } else {

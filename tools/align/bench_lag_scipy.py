@@ -14,7 +14,9 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from paper_lag import paper_lag  # noqa: E402
+from blas_info import blas_info  # noqa: E402  (tools/blas_info.py)
 
 
 def read_signals(path):
@@ -37,7 +39,8 @@ def main():
     results = [paper_lag(au, bs) for au, bs in signals]
     seconds, cpu = time.perf_counter() - start, time.process_time() - cpu
     json.dump({"seconds": seconds, "cpu_seconds": cpu, "recordings": len(signals),
-               "max_lag": [lag for _, lag in results], "max_corr": [corr for corr, _ in results]}, sys.stdout)
+               "max_lag": [lag for _, lag in results], "max_corr": [corr for corr, _ in results],
+               "blas": blas_info()}, sys.stdout)
 
 
 if __name__ == "__main__":

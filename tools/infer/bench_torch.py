@@ -11,11 +11,15 @@ Prints one JSON object on stdout; writes recording 0's output for a parity check
 import argparse
 import json
 import os
+import sys
 import time
 
 import numpy as np
 import torch
 from torch.nn.utils.rnn import pack_padded_sequence, pad_packed_sequence, pad_sequence
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from blas_info import blas_info  # noqa: E402  (tools/blas_info.py)
 
 
 class GRUNetPack(torch.nn.Module):
@@ -49,7 +53,7 @@ def main():
     ap.add_argument("--dir", required=True)
     ap.add_argument("--hidden", type=int, default=256)
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--batch-sizes", default="4,16,64,256,750")
+    ap.add_argument("--batch-sizes", default="4,8,16,64,256,750")  # 8: the paper's
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     torch.manual_seed(7)
@@ -81,6 +85,7 @@ def main():
             y, h = model.gru(x, h)
             out = model.relu(model.linear(y))
         result["stream_step_us"] = (time.perf_counter() - start) / steps * 1e6
+    result["blas"] = blas_info()
     print(json.dumps(result))
 
 

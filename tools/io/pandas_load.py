@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Side-by-side peer of bench_io: reads every CSV of a folder with pandas.read_csv, one after
 another in this one process, and prints one JSON line {"files", "rows", "bytes", "seconds", "cpu_seconds"}.
 
@@ -13,6 +13,9 @@ import time
 
 import pandas as pd
 
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from blas_info import blas_info  # noqa: E402  (tools/blas_info.py)
+
 
 def main() -> int:
     if len(sys.argv) != 2:
@@ -25,7 +28,8 @@ def main() -> int:
     for p in paths:
         rows += len(pd.read_csv(p))
     seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - cpu_start
-    print(json.dumps({"files": len(paths), "rows": rows, "bytes": size, "seconds": seconds, "cpu_seconds": cpu_seconds}))
+    print(json.dumps({"files": len(paths), "rows": rows, "bytes": size, "seconds": seconds, "cpu_seconds": cpu_seconds,
+                      "blas": blas_info()}))
     return 0
 
 
