@@ -1,11 +1,12 @@
 // aubs-studio: the application. Command line:
 //   aubs-studio [--demo] [--open PROJECT_OR_FILE...] [--seek SECONDS] [--size WxH]
-//               [--screenshot FILE.png] [--lang en|ja] [--dataset FOLDER] [--span A:B] [--raise PANEL...] [FILES...]
+//               [--screenshot FILE.png] [--lang en|ja] [--dataset FOLDER] [--avatar F.glb] [--span A:B] [--raise PANEL...] [FILES...]
 // --screenshot renders the window as it would appear (after the video frames are decoded) and exits;
 // --help and --version answer without a display.
 #include "autosave.h"
 #include "language.h"
 #include "main_window.h"
+#include "widgets/avatar/avatar_view.h"
 #include "widgets/avatar/vtk_gl_widget.h"
 #include "widgets/curves/curves_widget.h"
 #include "widgets/dataset/dataset_panel.h"
@@ -71,6 +72,8 @@ struct StudioOptions {
     QCommandLineOption dataset{QStringLiteral("dataset"),
                                QStringLiteral("Open a data set folder in the dataset panel (ground truth beside prediction folders)."),
                                QStringLiteral("folder")};
+    QCommandLineOption avatar{QStringLiteral("avatar"), QStringLiteral("Show this glTF avatar (.glb, .gltf) in the avatar panel."),
+                              QStringLiteral("file.glb")};
     QCommandLineOption span{QStringLiteral("span"), QStringLiteral("Put the curves' A/B cursors at these clock times, e.g. 2.5:4."),
                             QStringLiteral("A:B")};
     QCommandLineOption raise{QStringLiteral("raise"), QStringLiteral("Bring a panel to the front of its tab group (repeatable)."),
@@ -81,7 +84,7 @@ struct StudioOptions {
         parser.setApplicationDescription(QStringLiteral("A studio for research on facial action units and ARKit blend shapes."));
         parser.addHelpOption();
         parser.addVersionOption();
-        parser.addOptions({demo, open, seek, size, shot, lang, channels, dataset, span, raise});
+        parser.addOptions({demo, open, seek, size, shot, lang, channels, dataset, avatar, span, raise});
         parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Projects or files to open."), QStringLiteral("[files...]"));
     }
 };
@@ -115,7 +118,7 @@ int main(int argc, char **argv)
     QCommandLineParser parser;
     o.addTo(parser);
     parser.process(app);
-    const auto &[demo, open, seek, size, shot, lang, channels, dataset, span, raise] = o;
+    const auto &[demo, open, seek, size, shot, lang, channels, dataset, avatar, span, raise] = o;
 
     if (parser.isSet(lang) && !aubs::studio::availableLanguages().contains(parser.value(lang)))
         return fail(QStringLiteral("--lang: expected one of %1").arg(aubs::studio::availableLanguages().join(", ")));
@@ -165,6 +168,14 @@ int main(int argc, char **argv)
         window.session().clock()->setTime(t);
     }
 
+    if (parser.isSet(avatar)) {
+        auto *view = window.findChild<aubs::AvatarView *>();
+        QString error;
+        if (!view)
+            return fail(QStringLiteral("--avatar: no OpenGL 3.2 for the avatar panel"));
+        if (!view->loadAvatar(parser.value(avatar), &error))
+            return fail(QStringLiteral("--avatar: %1").arg(error));
+    }
     if (parser.isSet(span)) {
         const QStringList ab = parser.value(span).split(QLatin1Char(':'));
         bool okA = false, okB = false;

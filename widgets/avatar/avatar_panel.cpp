@@ -4,7 +4,9 @@
 #include "widgets/session/session.h"
 
 #include <QActionGroup>
+#include <QFileDialog>
 #include <QLabel>
+#include <QMessageBox>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -40,6 +42,14 @@ AvatarPanel::AvatarPanel(Session &session, QWidget *parent) : QWidget(parent), m
         const render::CameraPreset p = preset;
         connect(a, &QAction::triggered, m_view, [this, p] { m_view->setCameraPreset(p); });
     }
+    QAction *open = bar->addAction(tr("Avatar…"));
+    open->setToolTip(tr("Show another glTF avatar (.glb, .gltf): a head or a full-body figure, framed on its face"));
+    connect(open, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open an avatar"), QString(), tr("glTF avatars (*.glb *.gltf)"));
+        QString error;
+        if (!path.isEmpty() && !m_view->loadAvatar(path, &error))
+            QMessageBox::warning(this, tr("Open an avatar"), error);
+    });
     QAction *whole = bar->addAction(tr("Whole figure"));
     whole->setCheckable(true);
     whole->setToolTip(tr("Frame the whole avatar instead of its face"));

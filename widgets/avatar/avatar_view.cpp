@@ -45,6 +45,8 @@ bool AvatarView::loadAvatar(const QString &path, QString *error)
     }
     rebuild();
     setCameraPreset(m_preset);
+    if (!m_sources.empty())
+        setTime(m_time);  // the new avatar takes the pose of the current time, not the neutral one
     emit avatarLoaded(m_avatar->missingShapes, m_avatar->unmappedTargets);
     return true;
 }
