@@ -232,6 +232,30 @@ private slots:
         QVERIFY(badCode != 0);
         QVERIFY2(badErr.contains("no-such-option") && !badErr.contains("platform"), badErr.constData());
     }
+
+    // --span and --avatar name what is wrong with their value (exit 2), after the window exists.
+    void spanAndAvatarOptionsRefuseBadValues()
+    {
+        QTemporaryDir dir;
+        auto run = [&](const QStringList &args) {
+            QProcess p;
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.insert("QT_QPA_PLATFORM", qEnvironmentVariable("QT_QPA_PLATFORM", "offscreen"));
+            env.insert("XDG_CONFIG_HOME", dir.path());
+            env.insert("XDG_DATA_HOME", dir.path());
+            p.setProcessEnvironment(env);
+            p.start(AUBS_STUDIO_EXE, args + QStringList{"--screenshot", dir.filePath("x.png")});
+            p.waitForFinished(60000);
+            return std::pair{p.exitCode(), p.readAllStandardError()};
+        };
+        const auto [spanCode, spanErr] = run({"--span", "3"});
+        QCOMPARE(spanCode, 2);
+        QVERIFY2(spanErr.contains("--span: expected A:B"), spanErr.constData());
+        const auto [avatarCode, avatarErr] = run({"--avatar", dir.filePath("missing.glb")});
+        QCOMPARE(avatarCode, 2);
+        QVERIFY2(avatarErr.contains("--avatar"), avatarErr.constData());
+        QVERIFY(!QFile::exists(dir.filePath("x.png")));
+    }
 };
 
 QTEST_MAIN(TestMainWindow)
