@@ -40,6 +40,16 @@ double distinctGreys(const QImage &image)
     return greys.size();
 }
 
+// The studio as a process: offscreen unless the suite chose a platform, its settings in dir.
+QProcessEnvironment studioEnvironment(const QTemporaryDir &dir)
+{
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("QT_QPA_PLATFORM", qEnvironmentVariable("QT_QPA_PLATFORM", "offscreen"));
+    env.insert("XDG_CONFIG_HOME", dir.path());
+    env.insert("XDG_DATA_HOME", dir.path());
+    return env;
+}
+
 }  // namespace
 
 class TestMainWindow : public QObject {
@@ -169,11 +179,7 @@ private slots:
         QTemporaryDir dir;
         auto shoot = [&](double seek, const QString &name) {
             QProcess p;
-            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-            env.insert("QT_QPA_PLATFORM", qEnvironmentVariable("QT_QPA_PLATFORM", "offscreen"));
-            env.insert("XDG_CONFIG_HOME", dir.path());
-            env.insert("XDG_DATA_HOME", dir.path());
-            p.setProcessEnvironment(env);
+            p.setProcessEnvironment(studioEnvironment(dir));
             p.start(AUBS_STUDIO_EXE, {"--open", AUBS_SOURCE_DIR "/resources/demo/demo.aubs", "--seek", QString::number(seek),
                                       "--size", "1200x800", "--screenshot", dir.filePath(name)});
             p.waitForFinished(60000);
@@ -239,11 +245,7 @@ private slots:
         QTemporaryDir dir;
         auto run = [&](const QStringList &args) {
             QProcess p;
-            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-            env.insert("QT_QPA_PLATFORM", qEnvironmentVariable("QT_QPA_PLATFORM", "offscreen"));
-            env.insert("XDG_CONFIG_HOME", dir.path());
-            env.insert("XDG_DATA_HOME", dir.path());
-            p.setProcessEnvironment(env);
+            p.setProcessEnvironment(studioEnvironment(dir));
             p.start(AUBS_STUDIO_EXE, args + QStringList{"--screenshot", dir.filePath("x.png")});
             p.waitForFinished(60000);
             return std::pair{p.exitCode(), p.readAllStandardError()};
