@@ -1,12 +1,15 @@
 // aubs-studio: the application. Command line:
 //   aubs-studio [--demo] [--open PROJECT_OR_FILE...] [--seek SECONDS] [--size WxH]
-//               [--screenshot FILE.png] [--lang en|ja] [--dataset FOLDER] [--raise PANEL...] [FILES...]
-// --screenshot renders the window as it would appear (after the video frames are decoded) and exits.
+//               [--screenshot FILE.png] [--lang en|ja] [--dataset FOLDER] [--avatar F.glb] [--span A:B] [--raise PANEL...] [FILES...]
+// --screenshot renders the window as it would appear (after the video frames are decoded) and exits;
+// --help and --version answer without a display.
 #include "autosave.h"
 #include "language.h"
 #include "core/i18n/translators.h"
 #include "main_window.h"
+#include "widgets/avatar/avatar_view.h"
 #include "widgets/avatar/vtk_gl_widget.h"
+#include "widgets/curves/curves_widget.h"
 #include "widgets/dataset/dataset_panel.h"
 
 #include <QSurfaceFormat>
@@ -18,6 +21,7 @@
 #include <QRegularExpression>
 #include <QTextStream>
 #include <QTimer>
+#include <cmath>
 
 namespace {
 
@@ -54,41 +58,68 @@ void startTestEditLoop(aubs::studio::MainWindow &window, const QString &mode)
     timer->start(0);
 }
 
+// The studio's command line, declared once: parsed first without a display, then by the
+// application.
+struct StudioOptions {
+    QCommandLineOption demo{QStringLiteral("demo"), QStringLiteral("Open the bundled demo.")};
+    QCommandLineOption open{QStringLiteral("open"), QStringLiteral("Open a project or add a file (repeatable)."), QStringLiteral("path")};
+    QCommandLineOption seek{QStringLiteral("seek"), QStringLiteral("Put the time cursor at this clock time."), QStringLiteral("seconds")};
+    QCommandLineOption size{QStringLiteral("size"), QStringLiteral("Window size, e.g. 1600x1000."), QStringLiteral("WxH")};
+    QCommandLineOption shot{QStringLiteral("screenshot"), QStringLiteral("Save the window as PNG and exit."), QStringLiteral("file.png")};
+    QCommandLineOption lang{QStringLiteral("lang"), QStringLiteral("Interface language (en, ja)."), QStringLiteral("code")};
+    QCommandLineOption channels{QStringLiteral("channels"),
+                                QStringLiteral("Comma-separated channels to plot, or \"all\" for the 52 blend shapes."),
+                                QStringLiteral("list")};
+    QCommandLineOption dataset{QStringLiteral("dataset"),
+                               QStringLiteral("Open a data set folder in the dataset panel (ground truth beside prediction folders)."),
+                               QStringLiteral("folder")};
+    QCommandLineOption avatar{QStringLiteral("avatar"), QStringLiteral("Show this glTF avatar (.glb, .gltf) in the avatar panel."),
+                              QStringLiteral("file.glb")};
+    QCommandLineOption span{QStringLiteral("span"), QStringLiteral("Put the curves' A/B cursors at these clock times, e.g. 2.5:4."),
+                            QStringLiteral("A:B")};
+    QCommandLineOption raise{QStringLiteral("raise"), QStringLiteral("Bring a panel to the front of its tab group (repeatable)."),
+                             QStringLiteral("panel")};
+
+    void addTo(QCommandLineParser &parser) const
+    {
+        parser.setApplicationDescription(QStringLiteral("A studio for research on facial action units and ARKit blend shapes."));
+        parser.addHelpOption();
+        parser.addVersionOption();
+        parser.addOptions({demo, open, seek, size, shot, lang, channels, dataset, avatar, span, raise});
+        parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Projects or files to open."), QStringLiteral("[files...]"));
+    }
+};
+
+void nameApplication()
+{
+    QCoreApplication::setApplicationName(QStringLiteral("aubs-studio"));
+    QCoreApplication::setOrganizationName(QStringLiteral("aubs-studio"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(AUBS_VERSION));
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
 {
+    const StudioOptions o;
+    {
+        // --help, --version and an unknown option are answered here, by a QCoreApplication: a
+        // QApplication needs a display and over SSH fails with a Qt platform-plugin error first.
+        QCoreApplication core(argc, argv);
+        nameApplication();
+        QCommandLineParser early;
+        o.addTo(early);
+        early.process(core);  // prints and exits for --help, --version and bad options
+    }
     // VTK's OpenGL 3.2 core context must be the default before any GL widget exists.
     QSurfaceFormat::setDefaultFormat(aubs::VtkGlWidget::vtkSurfaceFormat());
     QApplication app(argc, argv);
-    QApplication::setApplicationName(QStringLiteral("aubs-studio"));
-    QApplication::setOrganizationName(QStringLiteral("aubs-studio"));
-    QApplication::setApplicationVersion(QStringLiteral(AUBS_VERSION));
+    nameApplication();
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("A studio for research on facial action units and ARKit blend shapes."));
-    parser.addHelpOption();
-    parser.addVersionOption();
-    const QCommandLineOption demo(QStringLiteral("demo"), QStringLiteral("Open the bundled demo."));
-    const QCommandLineOption open(QStringLiteral("open"), QStringLiteral("Open a project or add a file (repeatable)."),
-                                  QStringLiteral("path"));
-    const QCommandLineOption seek(QStringLiteral("seek"), QStringLiteral("Put the time cursor at this clock time."),
-                                  QStringLiteral("seconds"));
-    const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size, e.g. 1600x1000."), QStringLiteral("WxH"));
-    const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Save the window as PNG and exit."),
-                                  QStringLiteral("file.png"));
-    const QCommandLineOption lang(QStringLiteral("lang"), QStringLiteral("Interface language (en, ja)."), QStringLiteral("code"));
-    const QCommandLineOption channels(QStringLiteral("channels"),
-                                      QStringLiteral("Comma-separated channels to plot, or \"all\" for the 52 blend shapes."),
-                                      QStringLiteral("list"));
-    const QCommandLineOption dataset(QStringLiteral("dataset"),
-                                     QStringLiteral("Open a data set folder in the dataset panel (ground truth beside prediction folders)."),
-                                     QStringLiteral("folder"));
-    const QCommandLineOption raise(QStringLiteral("raise"), QStringLiteral("Bring a panel to the front of its tab group (repeatable)."),
-                                   QStringLiteral("panel"));
-    parser.addOptions({demo, open, seek, size, shot, lang, channels, dataset, raise});
-    parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Projects or files to open."), QStringLiteral("[files...]"));
+    o.addTo(parser);
     parser.process(app);
+    const auto &[demo, open, seek, size, shot, lang, channels, dataset, avatar, span, raise] = o;
 
     if (parser.isSet(lang) && !aubs::availableLanguages().contains(parser.value(lang)))
         return fail(QStringLiteral("--lang: expected one of %1").arg(aubs::availableLanguages().join(", ")));
@@ -138,6 +169,26 @@ int main(int argc, char **argv)
         window.session().clock()->setTime(t);
     }
 
+    if (parser.isSet(avatar)) {
+        auto *view = window.findChild<aubs::AvatarView *>();
+        QString error;
+        if (!view)
+            return fail(QStringLiteral("--avatar: no OpenGL 3.2 for the avatar panel"));
+        if (!view->loadAvatar(parser.value(avatar), &error))
+            return fail(QStringLiteral("--avatar: %1").arg(error));
+    }
+    if (parser.isSet(span)) {
+        const QStringList ab = parser.value(span).split(QLatin1Char(':'));
+        bool okA = false, okB = false;
+        const double a = ab.value(0).toDouble(&okA), b = ab.value(1).toDouble(&okB);
+        if (ab.size() != 2 || !okA || !okB || !std::isfinite(a) || !std::isfinite(b))
+            return fail(QStringLiteral("--span: expected A:B in seconds, e.g. 2.5:4 (got \"%1\")").arg(parser.value(span)));
+        auto *curves = window.findChild<aubs::CurvesWidget *>();
+        if (!curves)
+            return fail(QStringLiteral("--span: the window has no curves panel"));
+        curves->setCursorA(a);
+        curves->setCursorB(b);
+    }
     for (const QString &id : parser.values(raise)) {
         QDockWidget *dock = window.dock(id);
         if (!dock)

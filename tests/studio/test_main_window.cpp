@@ -13,6 +13,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <tuple>
 #include <qcustomplot.h>
 
 using namespace aubs;
@@ -37,6 +38,16 @@ double distinctGreys(const QImage &image)
         for (int x = 0; x < image.width(); x += 4)
             greys.insert(qGray(image.pixel(x, y)));
     return greys.size();
+}
+
+// The studio as a process: offscreen unless the suite chose a platform, its settings in dir.
+QProcessEnvironment studioEnvironment(const QTemporaryDir &dir)
+{
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("QT_QPA_PLATFORM", qEnvironmentVariable("QT_QPA_PLATFORM", "offscreen"));
+    env.insert("XDG_CONFIG_HOME", dir.path());
+    env.insert("XDG_DATA_HOME", dir.path());
+    return env;
 }
 
 }  // namespace
@@ -168,11 +179,7 @@ private slots:
         QTemporaryDir dir;
         auto shoot = [&](double seek, const QString &name) {
             QProcess p;
-            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-            env.insert("QT_QPA_PLATFORM", qEnvironmentVariable("QT_QPA_PLATFORM", "offscreen"));
-            env.insert("XDG_CONFIG_HOME", dir.path());
-            env.insert("XDG_DATA_HOME", dir.path());
-            p.setProcessEnvironment(env);
+            p.setProcessEnvironment(studioEnvironment(dir));
             p.start(AUBS_STUDIO_EXE, {"--open", AUBS_SOURCE_DIR "/resources/demo/demo.aubs", "--seek", QString::number(seek),
                                       "--size", "1200x800", "--screenshot", dir.filePath(name)});
             p.waitForFinished(60000);
@@ -203,6 +210,53 @@ private slots:
         };
         const double xa = redColumn(a, curvesArea), xb = redColumn(b, curvesArea);
         QVERIFY2(xa > 0 && xb > xa + 100, qPrintable(QString("%1 -> %2").arg(xa).arg(xb)));
+    }
+
+    // As over SSH: no display and no platform chosen. --help and --version answer; a bad option
+    // is named; none of them reaches the Qt platform plugin (which would fail without a display).
+    void helpAndVersionNeedNoDisplay()
+    {
+        auto run = [](const QStringList &args) {
+            QProcess p;
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.remove("DISPLAY");
+            env.remove("WAYLAND_DISPLAY");
+            env.remove("QT_QPA_PLATFORM");
+            p.setProcessEnvironment(env);
+            p.start(AUBS_STUDIO_EXE, args);
+            p.waitForFinished(30000);
+            return std::tuple{p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+        };
+        const auto [helpCode, help, helpErr] = run({"--help"});
+        QCOMPARE(helpCode, 0);
+        QVERIFY2(help.contains("--screenshot") && help.contains("--demo"), help.constData());
+        QVERIFY2(!helpErr.contains("platform"), helpErr.constData());
+        const auto [versionCode, version, versionErr] = run({"--version"});
+        QCOMPARE(versionCode, 0);
+        QVERIFY2(version.contains("aubs-studio " AUBS_VERSION), version.constData());
+        const auto [badCode, bad, badErr] = run({"--no-such-option"});
+        QVERIFY(badCode != 0);
+        QVERIFY2(badErr.contains("no-such-option") && !badErr.contains("platform"), badErr.constData());
+    }
+
+    // --span and --avatar name what is wrong with their value (exit 2), after the window exists.
+    void spanAndAvatarOptionsRefuseBadValues()
+    {
+        QTemporaryDir dir;
+        auto run = [&](const QStringList &args) {
+            QProcess p;
+            p.setProcessEnvironment(studioEnvironment(dir));
+            p.start(AUBS_STUDIO_EXE, args + QStringList{"--screenshot", dir.filePath("x.png")});
+            p.waitForFinished(60000);
+            return std::pair{p.exitCode(), p.readAllStandardError()};
+        };
+        const auto [spanCode, spanErr] = run({"--span", "3"});
+        QCOMPARE(spanCode, 2);
+        QVERIFY2(spanErr.contains("--span: expected A:B"), spanErr.constData());
+        const auto [avatarCode, avatarErr] = run({"--avatar", dir.filePath("missing.glb")});
+        QCOMPARE(avatarCode, 2);
+        QVERIFY2(avatarErr.contains("--avatar"), avatarErr.constData());
+        QVERIFY(!QFile::exists(dir.filePath("x.png")));
     }
 };
 

@@ -45,6 +45,8 @@ bool AvatarView::loadAvatar(const QString &path, QString *error)
     }
     rebuild();
     setCameraPreset(m_preset);
+    if (!m_sources.empty())
+        setTime(m_time);  // the new avatar takes the pose of the current time, not the neutral one
     emit avatarLoaded(m_avatar->missingShapes, m_avatar->unmappedTargets);
     return true;
 }
@@ -102,8 +104,14 @@ void AvatarView::setCameraPreset(render::CameraPreset preset)
         return;
     const int views = std::max(1, shownViews());
     const double aspect = height() > 0 ? double(width()) / views / height() : 1.0;
-    render::placeCamera(m_camera, m_avatar->bounds(), preset, aspect);
+    render::frameAvatar(m_camera, *m_avatar, preset, m_framing, aspect);
     update();
+}
+
+void AvatarView::setFraming(render::Framing framing)
+{
+    m_framing = framing;
+    setCameraPreset(m_preset);
 }
 
 void AvatarView::setUpScene()
