@@ -14,7 +14,9 @@ BUILD_PACKAGES=(
   qt6-qpa-plugins
 )
 # For tests and screenshots in a virtual X display.
-TEST_PACKAGES=(xvfb xauth)
+TEST_PACKAGES=(xvfb xauth
+  slurm-wlm munge  # tests/cluster: a real single-node Slurm started by test_slurm
+)
 
 wanted=("${BUILD_PACKAGES[@]}")
 if [[ "${1:-}" == "--with-test-tools" ]]; then

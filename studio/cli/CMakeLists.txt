@@ -2,7 +2,8 @@
 # One file per subcommand (cmd_<name>.cpp); commands.h lists them.
 add_executable(aubs
   main.cpp
-  cli_support.cpp)
+  cli_support.cpp
+  slurm_environment.cpp)
 target_link_libraries(aubs PRIVATE aubs_core)
 file(GLOB AUBS_CLI_COMMANDS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp")
 target_sources(aubs PRIVATE ${AUBS_CLI_COMMANDS})

@@ -1,4 +1,5 @@
 #include "cli_support.h"
+#include "slurm_environment.h"
 
 #include <QThread>
 #include <cstdio>
@@ -47,16 +48,20 @@ void parseOrExit(QCommandLineParser &parser, const QString &command, const QStri
 
 void addBatchOptions(QCommandLineParser &parser)
 {
-    parser.addOption({QStringLiteral("jobs"), QStringLiteral("Worker threads (default: all cores)."), QStringLiteral("N")});
+    parser.addOption({QStringLiteral("jobs"),
+                      QStringLiteral("Worker threads (default: SLURM_CPUS_PER_TASK inside a Slurm job, else all cores)."),
+                      QStringLiteral("N")});
     parser.addOption({QStringLiteral("shard"),
-                      QStringLiteral("Process only shard K of N of the sorted inputs (1-based), e.g. for Slurm array jobs."),
-                      QStringLiteral("K/N")});
+                      QStringLiteral("Process only shard K of N of the sorted inputs (1-based). 'slurm' reads the shard "
+                                     "from a Slurm array job (SLURM_ARRAY_TASK_ID, _MIN, _COUNT); 'slurm/N' takes "
+                                     "SLURM_ARRAY_TASK_ID as the 0-based shard of N, for resubmitting some shards."),
+                      QStringLiteral("K/N|slurm|slurm/N")});
 }
 
 int jobsOption(const QCommandLineParser &parser)
 {
     if (!parser.isSet(QStringLiteral("jobs")))
-        return std::max(1, QThread::idealThreadCount());
+        return slurmCpusPerTask().value_or(std::max(1, QThread::idealThreadCount()));
     bool ok = false;
     const int n = parser.value(QStringLiteral("jobs")).toInt(&ok);
     if (!ok || n < 1)
@@ -70,6 +75,8 @@ Shard shardOption(const QCommandLineParser &parser)
     if (!parser.isSet(QStringLiteral("shard")))
         return {};
     const QString v = parser.value(QStringLiteral("shard"));
+    if (v == QLatin1String("slurm") || v.startsWith(QLatin1String("slurm/")))
+        return slurmShard(v);
     const QStringList parts = v.split(QLatin1Char('/'));
     bool ok1 = false, ok2 = false;
     Shard s;

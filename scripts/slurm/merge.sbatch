@@ -1,0 +1,27 @@
+#!/bin/bash
+# Merges the N parts that scripts/slurm/array.sbatch wrote into OUT_DIR (docs/slurm.md); submit it
+# with --dependency=afterok:ARRAY_JOB_ID so that it runs once every shard has succeeded.
+#
+#   sbatch --dependency=afterok:JOB scripts/slurm/merge.sbatch COMMAND OUT_DIR N RESULT [OPTIONS...]
+#
+# Every part 1..N is named, so a missing shard stops the merge with its file name, exit 2.
+#SBATCH --job-name=aubs-merge
+#SBATCH --cpus-per-task=1
+#SBATCH --mem=2G
+#SBATCH --output=aubs-%x-%j.log
+set -euo pipefail
+if (( $# < 4 )); then
+  echo "usage: sbatch $0 metrics|lag|train OUT_DIR N RESULT [OPTIONS...]" >&2
+  exit 2
+fi
+aubs="${AUBS:-aubs}"
+command="$1" out="$2" count="$3" result="$4"
+shift 4
+case "$command" in
+  metrics|train) ext=json ;;
+  lag) ext=csv ;;
+  *) echo "$0: nothing to merge for '$command'" >&2; exit 2 ;;
+esac
+parts=()
+for ((k = 1; k <= count; ++k)); do parts+=("$out/part-$k.$ext"); done
+exec "$aubs" merge "${parts[@]}" --out "$result" "$@"
