@@ -8,7 +8,8 @@
 #   metrics  OUT_DIR/part-(K+1).json      (merge: scripts/slurm/merge.sbatch)
 #   lag      OUT_DIR/part-(K+1).csv       (merge: scripts/slurm/merge.sbatch)
 #   infer    OUT_DIR/<recording>.csv      (the shards' recordings are disjoint: nothing to merge)
-#   train    OUT_DIR/part-(K+1).json      (the sweep's configurations of this shard)
+#   train    OUT_DIR/<configuration>.pth  (a --sweep: this shard's configurations, each with its
+#                                          .aubsmodel manifest and test metrics beside it)
 # Every output is written atomically (a temporary file renamed into place), so a requeued or
 # preempted task leaves its previous part or none, never half of one.
 # To rerun only some shards, give the whole count: sbatch --array=2,5 --export=ALL,AUBS_SHARDS=N ...
@@ -35,6 +36,6 @@ case "$command" in
   metrics) exec "$aubs" metrics "$@" --shard "$shard" --out "$part.json" ;;
   lag)     exec "$aubs" lag "$@" --shard "$shard" --out "$part.csv" ;;
   infer)   exec "$aubs" infer "$@" --shard "$shard" --out "$out" ;;
-  train)   exec "$aubs" train "$@" --shard "$shard" --out "$part.json" ;;
+  train)   exec "$aubs" train "$@" --shard "$shard" --out "$out" ;;
   *) echo "$0: unknown command '$command' (metrics, lag, infer or train)" >&2; exit 2 ;;
 esac

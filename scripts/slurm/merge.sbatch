@@ -4,7 +4,8 @@
 #
 #   sbatch --dependency=afterok:JOB scripts/slurm/merge.sbatch COMMAND OUT_DIR N RESULT [OPTIONS...]
 #
-# Every part 1..N is named, so a missing shard stops the merge with its file name, exit 2.
+# Every part 1..N is named, so a missing shard stops the merge with its file name, exit 2. For a
+# training sweep N is the number of configurations: every one must have left its manifest.
 #SBATCH --job-name=aubs-merge
 #SBATCH --cpus-per-task=1
 #SBATCH --mem=2G
@@ -17,11 +18,17 @@ fi
 aubs="${AUBS:-aubs}"
 command="$1" out="$2" count="$3" result="$4"
 shift 4
+parts=()
 case "$command" in
-  metrics|train) ext=json ;;
-  lag) ext=csv ;;
+  metrics) for ((k = 1; k <= count; ++k)); do parts+=("$out/part-$k.json"); done ;;
+  lag) for ((k = 1; k <= count; ++k)); do parts+=("$out/part-$k.csv"); done ;;
+  train)
+    shopt -s nullglob
+    parts=("$out"/*.aubsmodel)
+    if (( ${#parts[@]} != count )); then
+      echo "$0: $out holds ${#parts[@]} trained configurations, expected $count (see the tasks' logs)" >&2
+      exit 2
+    fi ;;
   *) echo "$0: nothing to merge for '$command'" >&2; exit 2 ;;
 esac
-parts=()
-for ((k = 1; k <= count; ++k)); do parts+=("$out/part-$k.$ext"); done
 exec "$aubs" merge "${parts[@]}" --out "$result" "$@"
