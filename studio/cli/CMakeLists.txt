@@ -2,7 +2,8 @@
 # One file per subcommand (cmd_<name>.cpp); commands.h lists them.
 add_executable(aubs
   main.cpp
-  cli_support.cpp)
+  cli_support.cpp
+  slurm_environment.cpp)
 target_link_libraries(aubs PRIVATE aubs_core aubs_i18n)
 file(GLOB AUBS_CLI_COMMANDS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp")
 if(NOT TARGET aubs_render)  # the headless build: render_not_built.cpp stands in (below)
