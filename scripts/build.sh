@@ -15,3 +15,12 @@ if [[ ! -f "build/$preset/build.ninja" ]]; then
 fi
 jobs="${AUBS_BUILD_JOBS:-$(nproc)}"
 cmake --build "build/$preset" --parallel "$jobs" "$@"
+# The dev build's Python module is what `python3 -c "import aubs"` finds: a .pth file in Debian
+# python3's user site folder names build/dev/python (docs/python.md; `cmake --install` installs
+# it instead). Rewritten on every build, so it always names this checkout.
+if [[ "$preset" == dev && -d "build/dev/python/aubs" && -x /usr/bin/python3 ]]; then
+  site="$(/usr/bin/python3 -m site --user-site 2>/dev/null || true)"
+  if [[ -n "$site" ]] && mkdir -p "$site" 2>/dev/null; then
+    echo "$root/build/dev/python" > "$site/aubs-studio.pth"
+  fi
+fi

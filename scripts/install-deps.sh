@@ -12,9 +12,12 @@ BUILD_PACKAGES=(
   libvtk9-dev libopencv-dev libeigen3-dev libtinygltf-dev nlohmann-json3-dev libminizip-dev zlib1g-dev
   libgl1-mesa-dri
   qt6-qpa-plugins
+  python3-dev pybind11-dev python3-numpy  # the aubs Python module (python/)
 )
 # For tests and screenshots in a virtual X display.
-TEST_PACKAGES=(xvfb xauth)
+TEST_PACKAGES=(xvfb xauth
+  python3-pytest python3-scipy python3-pandas  # python/tests: the module against SciPy and pandas
+)
 
 wanted=("${BUILD_PACKAGES[@]}")
 if [[ "${1:-}" == "--with-test-tools" ]]; then
