@@ -5,6 +5,7 @@
 #   align/   signal processing and lag estimation
 #   metrics/ the paper's metrics and better ones beside them
 #   infer/   GRU inference and checkpoint reading
+#   train/   training: the split, the data, checkpoint and manifest writers
 #   avatar/  glTF loading and morph-target evaluation
 #   report/  comparison reports
 #   project/ project files (.aubs)
@@ -14,7 +15,7 @@ target_link_libraries(aubs_core PUBLIC Qt6::Core Qt6::Concurrent Eigen3::Eigen $
 target_compile_definitions(aubs_core PUBLIC AUBS_VERSION="${PROJECT_VERSION}")
 set_target_properties(aubs_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-foreach(area model io video align metrics infer avatar render report project annotation)
+foreach(area model io video align metrics infer train avatar render report project annotation)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
   endif()

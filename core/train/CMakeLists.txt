@@ -1,0 +1,6 @@
+target_sources(aubs_core PRIVATE
+  split.cpp
+  torch_checkpoint_writer.cpp)
+# The checkpoint writer's CRC-32 (zlib1g-dev, in scripts/install-deps.sh).
+find_package(ZLIB REQUIRED)
+target_link_libraries(aubs_core PRIVATE ZLIB::ZLIB)

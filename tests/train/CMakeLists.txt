@@ -1,0 +1,5 @@
+aubs_add_test(test_split test_split.cpp)
+aubs_add_test(test_split_cli test_split_cli.cpp)
+target_compile_definitions(test_split_cli PRIVATE AUBS_CLI="$<TARGET_FILE:aubs>")
+add_dependencies(test_split_cli aubs)
+aubs_add_test(test_checkpoint_writer test_checkpoint_writer.cpp LIBS PkgConfig::MINIZIP)
