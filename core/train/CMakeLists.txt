@@ -1,6 +1,7 @@
 target_sources(aubs_core PRIVATE
   split.cpp
-  torch_checkpoint_writer.cpp)
+  torch_checkpoint_writer.cpp
+  training_data.cpp)
 # The checkpoint writer's CRC-32 (zlib1g-dev, in scripts/install-deps.sh).
 find_package(ZLIB REQUIRED)
 target_link_libraries(aubs_core PRIVATE ZLIB::ZLIB)

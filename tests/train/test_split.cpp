@@ -4,6 +4,7 @@
 
 #include "core/io/file_error.h"
 #include "core/train/split.h"
+#include "infer/fixtures.h"
 #include "test_support.h"
 #include "train_test_support.h"
 
@@ -36,16 +37,6 @@ std::vector<qint64> indices(const QJsonValue &v)
     for (const QJsonValue &e : v.toArray())
         out.push_back(qint64(e.toDouble()));
     return out;
-}
-
-QString fileErrorOf(const std::function<void()> &f)
-{
-    try {
-        f();
-    } catch (const FileError &e) {
-        return e.toString();
-    }
-    return QStringLiteral("no FileError");
 }
 
 QString invalidOf(const std::function<void()> &f)
@@ -179,22 +170,22 @@ private slots:
         QTemporaryDir tmp;
         const QString path = tmp.filePath(QStringLiteral("split.json"));
         test::writeFile(path, R"({"train": ["a", "b"], "validation": ["c"], "test": ["b"]})");
-        QString e = fileErrorOf([&] { readSplitFile(path); });
+        QString e = test::errorOf([&] { readSplitFile(path); });
         QVERIFY2(e.startsWith(path) && e.contains(QLatin1String("key b is in both \"train\" and \"test\"")), qPrintable(e));
         test::writeFile(path, R"({"train": ["a"], "validation": [], "test": ["b"]})");
-        e = fileErrorOf([&] { readSplitFile(path); });
+        e = test::errorOf([&] { readSplitFile(path); });
         QVERIFY2(e.contains(QLatin1String("\"validation\" is empty")), qPrintable(e));
         test::writeFile(path, R"({"train": ["a", "a"], "validation": ["c"], "test": ["b"]})");
-        QVERIFY(fileErrorOf([&] { readSplitFile(path); }).contains(QLatin1String("twice in \"train\"")));
+        QVERIFY(test::errorOf([&] { readSplitFile(path); }).contains(QLatin1String("twice in \"train\"")));
         test::writeFile(path, R"({"train": ["a", 3], "validation": ["c"], "test": ["b"]})");
-        QVERIFY(fileErrorOf([&] { readSplitFile(path); }).contains(QLatin1String("\"train\"[1]")));
+        QVERIFY(test::errorOf([&] { readSplitFile(path); }).contains(QLatin1String("\"train\"[1]")));
         test::writeFile(path, R"(["a"])");
-        QVERIFY(fileErrorOf([&] { readSplitFile(path); }).contains(QLatin1String("expected an object")));
+        QVERIFY(test::errorOf([&] { readSplitFile(path); }).contains(QLatin1String("expected an object")));
         test::writeFile(path, R"({"train": ["a"], "validation": ["c"]})");
-        QVERIFY(fileErrorOf([&] { readSplitFile(path); }).contains(QLatin1String("\"test\" must be an array")));
+        QVERIFY(test::errorOf([&] { readSplitFile(path); }).contains(QLatin1String("\"test\" must be an array")));
         test::writeFile(path, "{\"train\": [");
-        QVERIFY(fileErrorOf([&] { readSplitFile(path); }).contains(QLatin1String("JSON error")));
-        QVERIFY(fileErrorOf([&] { readSplitFile(tmp.filePath(QStringLiteral("absent.json"))); }).contains(QLatin1String("cannot open")));
+        QVERIFY(test::errorOf([&] { readSplitFile(path); }).contains(QLatin1String("JSON error")));
+        QVERIFY(test::errorOf([&] { readSplitFile(tmp.filePath(QStringLiteral("absent.json"))); }).contains(QLatin1String("cannot open")));
     }
 
     void keysFromAFileOrAFolder()
@@ -204,10 +195,10 @@ private slots:
         test::writeFile(list, "p2!high!vowel_0\r\n\np1!low!vowel_1\n  p1!high!vowel_2  \n");
         QCOMPARE(readKeys(list), QStringList({"p2!high!vowel_0", "p1!low!vowel_1", "p1!high!vowel_2"}));
         test::writeFile(list, "a!b!c\nd!e!f\na!b!c\n");
-        const QString twice = fileErrorOf([&] { readKeys(list); });
+        const QString twice = test::errorOf([&] { readKeys(list); });
         QVERIFY2(twice.startsWith(list + QStringLiteral(":3:")) && twice.contains(QLatin1String("first on line 1")), qPrintable(twice));
         test::writeFile(list, "\n\n");
-        QVERIFY(fileErrorOf([&] { readKeys(list); }).contains(QLatin1String("no key")));
+        QVERIFY(test::errorOf([&] { readKeys(list); }).contains(QLatin1String("no key")));
 
         // A folder of corrected pairs: each key once although two files carry it.
         const QDir dir(tmp.filePath(QStringLiteral("pairs")));
@@ -222,7 +213,7 @@ private slots:
         keys.sort();
         QCOMPARE(keys, QStringList({"p1!high!vowel_0", "p2!low!EMOTION100_001"}));
         QCOMPARE(unmatched, QStringList{dir.filePath(QStringLiteral("notes.csv"))});
-        QVERIFY(fileErrorOf([&] { readKeys(tmp.filePath(QStringLiteral("absent"))); }).contains(QLatin1String("no such")));
+        QVERIFY(test::errorOf([&] { readKeys(tmp.filePath(QStringLiteral("absent"))); }).contains(QLatin1String("no such")));
     }
 };
 
