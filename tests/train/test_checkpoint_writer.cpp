@@ -1,17 +1,22 @@
-// The .pth writer: what it writes reads back through core/infer's checkpoint reader (its
+// The outputs of training. The .pth writer: what it writes reads back through core/infer's checkpoint reader (its
 // allow-listed unpickler) tensor for tensor, runs as the same GRUNetPack (PyTorch's outputs of
 // tests/data/infer), has torch.save's layout (stored entries, data on 64-byte boundaries), and
 // never leaves a fragment in place of the output. tools/train/check_torch_load.py checks the same
-// file with PyTorch itself (weights_only=True): set AUBS_CHECKPOINT_OUT=FILE to keep it.
+// file with PyTorch itself (weights_only=True): set AUBS_CHECKPOINT_OUT=FILE to keep it. The
+// .aubsmodel manifest beside it loads through core/infer's model loader and keeps the training's
+// record.
 
 #include "core/infer/gru_network.h"
 #include "core/infer/model.h"
 #include "core/infer/torch_checkpoint.h"
 #include "core/io/file_error.h"
+#include "core/train/model_manifest_writer.h"
 #include "core/train/torch_checkpoint_writer.h"
 #include "infer/fixtures.h"
 
 #include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QJsonArray>
 #include <QTemporaryDir>
 #include <QTest>
@@ -119,6 +124,54 @@ private slots:
         QCOMPARE(back.find(QStringLiteral("a.weight"))->values, (std::vector<float>{1, 2, 3, 4, 5, 6}));
         QCOMPARE(back.find(QStringLiteral("big"))->shape, (std::vector<qint64>{70000}));  // BININT (J) sizes
         QCOMPARE(back.find(QStringLiteral("big"))->values.back(), 0.5f);
+    }
+
+    void manifestLoadsAndKeepsTheRecord()
+    {
+        const StateDict original = readTorchCheckpoint(test::dataPath(QStringLiteral("infer/gru_h128.pth")));
+        QTemporaryDir tmp;
+        train::writeGruCheckpoint(tmp.filePath(QStringLiteral("m.pth")), weightsOf(original));
+        train::TrainedModel m;
+        m.name = QStringLiteral("GRUNetPack H=128 test");
+        m.weightsFile = QStringLiteral("m.pth");
+        m.training.dataKind = QStringLiteral("pairs");
+        m.training.dataSources = {QStringLiteral("/data/pairs")};
+        m.training.splitSource = QStringLiteral("paper");
+        m.training.splitOptions.seed = 18446744073709551615ull;
+        m.training.split = {{QStringLiteral("a!x!s")}, {QStringLiteral("b!x!s")}, {QStringLiteral("c!x!s")}};
+        m.training.hyperparameters = {{QStringLiteral("hidden"), 128}, {QStringLiteral("loss"), QStringLiteral("rmse")}};
+        m.training.epochs = {QJsonObject{{QStringLiteral("epoch"), 1}, {QStringLiteral("train_loss"), 0.5}}};
+        m.training.keptEpoch = 1;
+        m.training.keptRule = QStringLiteral("best validation loss");
+        m.training.testMetrics = {{QStringLiteral("r2"), 0.93}};
+        m.training.seconds = 12.5;
+        const QString path = tmp.filePath(QStringLiteral("m.aubsmodel"));
+        train::writeModelManifest(path, m);
+
+        // core/infer reads it as any manifest: the paper's inputs and outputs, the checkpoint beside it.
+        const Model model = loadModel(path);
+        QCOMPARE(model.info.name, m.name);
+        QCOMPARE(model.info.architecture, QStringLiteral("GRUNetPack"));
+        QCOMPARE(model.info.inputChannels, modelFromCheckpoint(tmp.filePath(QStringLiteral("m.pth"))).info.inputChannels);
+        QCOMPARE(model.info.outputChannels.size(), 52);
+        QCOMPARE(model.info.inputScale, 0.2f);
+        QCOMPARE(model.info.movingAverageWindow, 6);
+        const auto inputs = test::fixtureInputs();
+        QVERIFY(model.network->predictOne(inputs[0]) == loadModel(tmp.filePath(QStringLiteral("m.pth"))).network->predictOne(inputs[0]));
+
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject training = QJsonDocument::fromJson(f.readAll()).object().value(QLatin1String("training")).toObject();
+        const QJsonObject split = training.value(QLatin1String("split")).toObject();
+        QCOMPARE(train::splitFromJson(QJsonDocument(split).toJson(), path), m.training.split);
+        QCOMPARE(split.value(QLatin1String("seed")).toString(), QStringLiteral("18446744073709551615"));
+        QCOMPARE(split.value(QLatin1String("fractions")).toArray().size(), 3);
+        QCOMPARE(training.value(QLatin1String("hyperparameters")).toObject(), m.training.hyperparameters);
+        QCOMPARE(training.value(QLatin1String("epochs")).toArray(), m.training.epochs);
+        QCOMPARE(training.value(QLatin1String("kept_epoch")).toInt(), 1);
+        QCOMPARE(training.value(QLatin1String("test_metrics")).toObject().value(QLatin1String("r2")).toDouble(), 0.93);
+        QCOMPARE(training.value(QLatin1String("data")).toObject().value(QLatin1String("folders")).toArray().size(), 1);
+        QCOMPARE(training.value(QLatin1String("seconds")).toDouble(), 12.5);
     }
 
     void badTensorsAndBadPathsAreRefused()
