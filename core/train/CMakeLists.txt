@@ -1,4 +1,8 @@
 target_sources(aubs_core PRIVATE
+  gru_trainer.cpp
+  adam.cpp
+  schedule.cpp
+  training_run.cpp
   split.cpp
   torch_checkpoint_writer.cpp
   training_data.cpp

@@ -13,6 +13,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QHash>
+#include <QSet>
 #include <algorithm>
 #include <cmath>
 #include <mutex>
@@ -281,18 +282,28 @@ TrainingData readOpenFaceArkit(const QString &openFaceDir, const QString &arkitD
     return data;
 }
 
-SplitData selectSplit(const TrainingData &data, const Split &split, const QString &splitPath)
+qint64 SplitPart::frames() const
 {
-    SplitData out;
+    qint64 n = 0;
+    for (const TrainingSequence &s : sequences)
+        n += s.input.cols();
+    return n;
+}
+
+SplitData takeSplit(TrainingData &&data, const Split &split, const QString &splitPath)
+{
+    QHash<QString, TrainingPair *> byKey;
+    for (TrainingPair &p : data.pairs)
+        byKey.insert(p.key, &p);
     QStringList missing;
-    const std::pair<const QStringList *, std::vector<const TrainingPair *> *> parts[] = {
-        {&split.train, &out.train}, {&split.validation, &out.validation}, {&split.test, &out.test}};
-    for (const auto &[keys, pairs] : parts)
+    QSet<QString> taken;
+    for (const QStringList *keys : {&split.train, &split.validation, &split.test})
         for (const QString &k : *keys) {
-            if (const TrainingPair *p = data.find(k))
-                pairs->push_back(p);
-            else
+            if (!byKey.contains(k))
                 missing << k;
+            if (taken.contains(k))
+                throw FileError(splitPath, tr("key %1 is in two parts of the split").arg(k));
+            taken.insert(k);
         }
     if (!missing.isEmpty())
         throw FileError(splitPath, tr("names %1 recordings the data lacks (%2): %3%4")
@@ -300,6 +311,18 @@ SplitData selectSplit(const TrainingData &data, const Split &split, const QStrin
                                        .arg(data.sources.join(QStringLiteral(", ")))
                                        .arg(missing.mid(0, 5).join(QStringLiteral(", ")))
                                        .arg(missing.size() > 5 ? QStringLiteral(", ...") : QString()));
+    SplitData out;
+    const std::pair<const QStringList *, SplitPart *> parts[] = {
+        {&split.train, &out.train}, {&split.validation, &out.validation}, {&split.test, &out.test}};
+    for (const auto &[keys, part] : parts)
+        for (const QString &k : *keys) {
+            TrainingPair &p = *byKey.value(k);
+            part->sequences.push_back({std::move(p.input), std::move(p.target)});
+            part->keys << k;
+            part->inputPaths << p.inputPath;
+            part->targetPaths << p.targetPath;
+        }
+    data.pairs.clear();
     return out;
 }
 

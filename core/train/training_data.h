@@ -19,6 +19,7 @@
 // column (or frame). Every set is held once, as float32.
 
 #include "core/infer/network.h"
+#include "core/train/gru_trainer.h"
 #include "core/train/split.h"
 
 #include <QString>
@@ -69,11 +70,19 @@ TrainingData readPairsFolder(const QString &dir, const DataOptions &options = {}
 // corrected (a missing channel, a track shorter than the smoothing window) is a FileError.
 TrainingData readOpenFaceArkit(const QString &openFaceDir, const QString &arkitDir, const DataOptions &options = {});
 
-// The recordings of each part of a split. Throws FileError naming splitPath when the split names
-// keys the data lacks (the first few and their number).
-struct SplitData {
-    std::vector<const TrainingPair *> train, validation, test;
+// The parts of a split as the trainer takes them, each sequence in the split's order beside its
+// pair's key and files (the matrices moved out of the data, so the set stays held once).
+struct SplitPart {
+    std::vector<TrainingSequence> sequences;
+    QStringList keys;
+    QStringList inputPaths, targetPaths;
+    qint64 frames() const;
 };
-SplitData selectSplit(const TrainingData &data, const Split &split, const QString &splitPath);
+struct SplitData {
+    SplitPart train, validation, test;
+};
+// Throws FileError naming splitPath when the split names keys the data lacks (the first few and
+// their number); recordings the split does not name are left out (and freed).
+SplitData takeSplit(TrainingData &&data, const Split &split, const QString &splitPath);
 
 }  // namespace aubs::train

@@ -1,3 +1,5 @@
+aubs_add_test(test_gru_trainer test_gru_trainer.cpp)
+aubs_add_test(test_training_run test_training_run.cpp)
 aubs_add_test(test_split test_split.cpp)
 aubs_add_test(test_split_cli test_split_cli.cpp)
 target_compile_definitions(test_split_cli PRIVATE AUBS_CLI="$<TARGET_FILE:aubs>")

@@ -201,12 +201,19 @@ private slots:
         writePair(QDir(tmp.path()), QStringLiteral("a!x!s"), 8);
         writePair(QDir(tmp.path()), QStringLiteral("b!x!s"), 8);
         writePair(QDir(tmp.path()), QStringLiteral("c!x!s"), 8);
-        const TrainingData data = readPairsFolder(tmp.path());
-        const SplitData parts = selectSplit(data, {{"a!x!s"}, {"b!x!s"}, {"c!x!s"}}, QStringLiteral("split.json"));
-        QCOMPARE(parts.validation.front()->key, QStringLiteral("b!x!s"));
-        e = test::errorOf([&] { selectSplit(data, {{"a!x!s", "z!x!s"}, {"b!x!s"}, {"c!x!s", "y!y!y"}}, QStringLiteral("split.json")); });
+        TrainingData data = readPairsFolder(tmp.path());
+        const infer::FrameMatrix b = data.find(QStringLiteral("b!x!s"))->target;
+        e = test::errorOf([&] { takeSplit(TrainingData(data), {{"a!x!s", "z!x!s"}, {"b!x!s"}, {"c!x!s", "y!y!y"}}, QStringLiteral("split.json")); });
         QVERIFY2(e.startsWith(QLatin1String("split.json")) && e.contains(QLatin1String("names 2 recordings the data lacks")) &&
                      e.contains(QLatin1String("z!x!s, y!y!y")), qPrintable(e));
+        e = test::errorOf([&] { takeSplit(TrainingData(data), {{"c!x!s", "a!x!s"}, {"b!x!s"}, {"c!x!s"}}, QStringLiteral("split.json")); });
+        QVERIFY2(e.contains(QLatin1String("key c!x!s is in two parts")), qPrintable(e));
+        const SplitData parts = takeSplit(std::move(data), {{"c!x!s"}, {"b!x!s"}, {"a!x!s"}}, QStringLiteral("split.json"));
+        QCOMPARE(parts.test.keys, QStringList({"a!x!s"}));
+        QCOMPARE(parts.validation.sequences.size(), size_t(1));
+        QVERIFY(parts.validation.sequences[0].target == b);
+        QCOMPARE(parts.validation.targetPaths, QStringList{QDir(tmp.path()).filePath(QStringLiteral("ground_truth/b!x!s.csv"))});
+        QCOMPARE(parts.train.frames(), 8);
     }
 };
 
