@@ -66,6 +66,21 @@ std::vector<qint64> randomSplitLengths(qint64 n, const std::vector<double> &frac
     return lengths;
 }
 
+std::vector<double> parseFractions(const QString &text)
+{
+    std::vector<double> fractions;
+    for (const QString &part : text.split(QLatin1Char(','))) {
+        bool ok = false;
+        fractions.push_back(part.trimmed().toDouble(&ok));
+        if (!ok)
+            invalid(tr("expected three numbers separated by commas (e.g. 0.7,0.1,0.2), got '%1'").arg(text));
+    }
+    if (fractions.size() != 3)
+        invalid(tr("three fractions are needed (train, validation, test), got %1").arg(fractions.size()));
+    randomSplitLengths(0, fractions);  // the fraction rules alone
+    return fractions;
+}
+
 std::vector<qint64> torchRandperm(qint64 n, quint64 seed)
 {
     if (n < 0 || n > kMaxSplitKeys)

@@ -36,6 +36,10 @@ std::vector<qint64> torchRandperm(qint64 n, quint64 seed);
 // each part.
 std::vector<std::vector<qint64>> randomSplitIndices(qint64 n, const std::vector<double> &fractions, quint64 seed);
 
+// "0.7,0.1,0.2" as three fractions obeying randomSplitLengths' rules. Throws
+// std::invalid_argument saying what is wrong.
+std::vector<double> parseFractions(const QString &text);
+
 struct Split {
     QStringList train, validation, test;
     bool operator==(const Split &) const = default;

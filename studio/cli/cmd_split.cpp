@@ -15,26 +15,6 @@ using namespace aubs;
 
 QString tr(const char *text) { return QCoreApplication::translate("aubs::cli::split", text); }
 
-std::vector<double> fractionsOption(const QString &text)
-{
-    std::vector<double> fractions;
-    for (const QString &part : text.split(QLatin1Char(','))) {
-        bool ok = false;
-        const double f = part.trimmed().toDouble(&ok);
-        if (!ok)
-            throw cli::UsageError(tr("--fractions expects three numbers separated by commas (e.g. 0.7,0.1,0.2), got '%1'").arg(text));
-        fractions.push_back(f);
-    }
-    if (fractions.size() != 3)
-        throw cli::UsageError(tr("--fractions needs three fractions (train, validation, test), got %1").arg(fractions.size()));
-    try {
-        train::randomSplitLengths(0, fractions);  // the fraction rules alone
-    } catch (const std::invalid_argument &e) {
-        throw cli::UsageError(QStringLiteral("--fractions: ") + QString::fromUtf8(e.what()));
-    }
-    return fractions;
-}
-
 int run(const QStringList &args)
 {
     QCommandLineParser parser;
@@ -65,7 +45,11 @@ int run(const QStringList &args)
     options.seed = parser.value(QStringLiteral("seed")).toULongLong(&ok);
     if (!ok)
         throw cli::UsageError(tr("--seed expects a non-negative integer, got '%1'").arg(parser.value(QStringLiteral("seed"))));
-    options.fractions = fractionsOption(parser.value(QStringLiteral("fractions")));
+    try {
+        options.fractions = train::parseFractions(parser.value(QStringLiteral("fractions")));
+    } catch (const std::invalid_argument &e) {
+        throw cli::UsageError(QStringLiteral("--fractions: ") + QString::fromUtf8(e.what()));
+    }
     const QString by = parser.value(QStringLiteral("by"));
     if (by == QLatin1String("participant"))
         options.by = train::SplitBy::Participant;

@@ -6,3 +6,6 @@ target_compile_definitions(test_split_cli PRIVATE AUBS_CLI="$<TARGET_FILE:aubs>"
 add_dependencies(test_split_cli aubs)
 aubs_add_test(test_checkpoint_writer test_checkpoint_writer.cpp LIBS PkgConfig::MINIZIP)
 aubs_add_test(test_training_data test_training_data.cpp)
+aubs_add_test(test_cli_train test_cli_train.cpp)
+target_compile_definitions(test_cli_train PRIVATE AUBS_CLI="$<TARGET_FILE:aubs>")
+add_dependencies(test_cli_train aubs)

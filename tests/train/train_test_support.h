@@ -1,6 +1,10 @@
 #pragma once
 // What the training tests share: the paper-shaped keys of a data set, writing a small file.
 
+#include "core/infer/network.h"
+#include "core/model/vocabulary.h"
+
+#include <QDir>
 #include <QFile>
 #include <QString>
 #include <QStringList>
@@ -34,6 +38,30 @@ inline void writeFile(const QString &path, const QByteArray &bytes)
     QFile f(path);
     QVERIFY2(f.open(QIODevice::WriteOnly), qPrintable(path));
     QCOMPARE(f.write(bytes), bytes.size());
+}
+
+// A corrected pair as `aubs lag --export-aligned` lays it out: DIR/au/<key>.csv (the 17 AU
+// columns) and DIR/ground_truth/<key>.csv (the 52 PascalCase columns), one row per frame.
+inline void writePairFiles(const QDir &dir, const QString &key, const infer::FrameMatrix &input, const infer::FrameMatrix &target)
+{
+    QVERIFY(dir.mkpath(QStringLiteral("au")) && dir.mkpath(QStringLiteral("ground_truth")));
+    QStringList shapes;
+    for (const QString &s : vocab::arkitLiveLinkOrder())
+        shapes << s.at(0).toUpper() + s.mid(1);
+    auto text = [](const QStringList &header, const infer::FrameMatrix &m) {
+        QByteArray out = header.join(QLatin1Char(',')).toUtf8() + '\n';
+        for (Eigen::Index t = 0; t < m.cols(); ++t) {
+            for (Eigen::Index r = 0; r < m.rows(); ++r) {
+                if (r)
+                    out += ',';
+                out += QByteArray::number(double(m(r, t)), 'g', 9);
+            }
+            out += '\n';
+        }
+        return out;
+    };
+    writeFile(dir.filePath(QStringLiteral("au/") + key + QStringLiteral(".csv")), text(vocab::openFaceIntensityAus(), input));
+    writeFile(dir.filePath(QStringLiteral("ground_truth/") + key + QStringLiteral(".csv")), text(shapes, target));
 }
 
 }  // namespace aubs::test
