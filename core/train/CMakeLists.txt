@@ -7,7 +7,9 @@ target_sources(aubs_core PRIVATE
   torch_checkpoint_writer.cpp
   training_data.cpp
   model_manifest_writer.cpp
-  model_training.cpp)
+  model_training.cpp
+  sweep_table.cpp
+  json_file.cpp)
 # The checkpoint writer's CRC-32 (zlib1g-dev, in scripts/install-deps.sh).
 find_package(ZLIB REQUIRED)
 target_link_libraries(aubs_core PRIVATE ZLIB::ZLIB)

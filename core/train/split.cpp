@@ -2,6 +2,7 @@
 
 #include "core/io/file_error.h"
 #include "core/metrics/pairing.h"
+#include "core/train/json_file.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -168,12 +169,10 @@ QJsonObject splitToJson(const Split &split)
     return o;
 }
 
-Split splitFromJson(const QByteArray &json, const QString &path)
+namespace {
+
+Split splitFromDocument(const QJsonDocument &doc, const QString &path)
 {
-    QJsonParseError error;
-    const QJsonDocument doc = QJsonDocument::fromJson(json, &error);
-    if (doc.isNull())
-        throw FileError(path, tr("JSON error at byte %1: %2").arg(error.offset).arg(error.errorString()));
     if (!doc.isObject())
         throw FileError(path, tr("expected an object {\"train\": [keys], \"validation\": [keys], \"test\": [keys]}"));
     const QJsonObject root = doc.object();
@@ -202,15 +201,17 @@ Split splitFromJson(const QByteArray &json, const QString &path)
     return split;
 }
 
+}  // namespace
+
+Split splitFromJson(const QByteArray &json, const QString &path)
+{
+    return splitFromDocument(parseJson(json, path), path);
+}
+
 Split readSplitFile(const QString &path)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        throw FileError(path, tr("cannot open: %1").arg(f.errorString()));
     constexpr qint64 kMaxSplitFileBytes = 256 << 20;  // 10 million keys of 25 characters
-    if (f.size() > kMaxSplitFileBytes)
-        throw FileError(path, tr("a split file of %1 bytes is too large").arg(f.size()));
-    return splitFromJson(f.readAll(), path);
+    return splitFromDocument(readJsonFile(path, kMaxSplitFileBytes), path);
 }
 
 QStringList readKeys(const QString &fileOrDir, QStringList *unmatched)

@@ -3,6 +3,7 @@
 #include "cli_support.h"
 
 #include "core/metrics/metrics_result.h"
+#include "core/train/sweep_table.h"
 
 #include <QJsonDocument>
 #include <cstdio>
@@ -23,11 +24,16 @@ int run(const QStringList &args)
                                "the result one unsharded run gives: recordings in key order, means and bootstrap\n"
                                "intervals recomputed over all of them. Shards must share every option.\n"
                                "CSV inputs carry no settings; the bootstrap then uses its defaults (2000, seed 42).\n"
-                               "Example: aubs merge part-1.json part-2.json --out all.json"),
+                               "Example: aubs merge part-1.json part-2.json --out all.json\n"
+                               "Models of `aubs train --sweep` (.aubsmodel) are printed in the layout of the paper's Table 1."),
                 args);
     const QStringList files = parser.positionalArguments();
     if (files.isEmpty())
         throw UsageError(QStringLiteral("give the shard outputs to merge"));
+    if (std::all_of(files.begin(), files.end(), [](const QString &f) { return f.endsWith(QLatin1String(".aubsmodel")); })) {
+        std::fputs(train::sweepTableText(files).toUtf8().constData(), stdout);
+        return kExitOk;
+    }
     std::vector<metrics::MetricsResult> parts;
     for (const QString &f : files)
         parts.push_back(metrics::readResultFile(f));

@@ -7,6 +7,7 @@
 #include "cli_support.h"
 
 #include "core/io/file_error.h"
+#include "core/train/json_file.h"
 #include "core/train/model_training.h"
 
 #include <QCoreApplication>
@@ -199,15 +200,7 @@ QJsonObject runOne(const TrainingRequest &r, const QString &label)
 // values given to the same parser as the command line's (after it, so they override it).
 std::vector<QStringList> sweepArguments(const QString &path)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        throw FileError(path, tr("cannot open: %1").arg(f.errorString()));
-    if (f.size() > (1 << 20))
-        throw FileError(path, tr("a sweep file of %1 bytes is too large").arg(f.size()));
-    QJsonParseError error;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &error);
-    if (doc.isNull())
-        throw FileError(path, tr("JSON error at byte %1: %2").arg(error.offset).arg(error.errorString()));
+    const QJsonDocument doc = readJsonFile(path, 1 << 20);
     const QJsonArray configs = doc.object().value(QLatin1String("configs")).toArray();
     if (configs.isEmpty())
         throw FileError(path, tr("expected {\"configs\": [{\"name\": ..., option: value, ...}, ...]} with at least one configuration"));

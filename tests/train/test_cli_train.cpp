@@ -154,6 +154,42 @@ private slots:
             QVERIFY2(b.find(key)->values == t.values, qPrintable(key));  // bit for bit
     }
 
+    void sweepsTableOnesRowsInShards()
+    {
+        // The bundled sweep, one epoch each, in two shards (as two Slurm array tasks would).
+        const QString out = m_tmp.filePath(QStringLiteral("sweep"));
+        for (const char *shard : {"1/2", "2/2"}) {
+            QStringList args = trainArgs(m_pairs, out, 1);
+            args << QStringLiteral("--sweep") << QStringLiteral(AUBS_SOURCE_DIR "/resources/train/table1_sweep.json")
+                 << QStringLiteral("--shard") << QLatin1String(shard);
+            const test::CliRun r = test::runAubs(args, 600000);
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+            QVERIFY(r.out.contains(shard[0] == '1' ? "GRUNetPack_none_b8_h256_p10: epoch 1/1" : "GRUNetPack_step_b8_h256_p10: epoch 1/1"));
+        }
+        const QStringList models = QDir(out).entryList({QStringLiteral("*.aubsmodel")}, QDir::Files, QDir::Name);
+        QCOMPARE(models.size(), 5);
+        QStringList paths;
+        for (const QString &m : models)
+            paths << QDir(out).filePath(m);
+        const test::CliRun merged = test::runAubs(QStringList{QStringLiteral("merge")} + paths);
+        QVERIFY2(merged.exitCode == 0, merged.err.constData());
+        const QList<QByteArray> lines = merged.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), 6);
+        QVERIFY(lines[0].contains("scheduler") && lines[0].contains("activation precision"));
+        const QByteArray all = merged.out;
+        for (const char *row : {"multistep", "cosine", "step", "none"})
+            QVERIFY2(all.contains(row), all.constData());
+        for (const QByteArray &line : lines)
+            if (line.startsWith("GRUNetPack_none_b4_h128_p30"))
+                QCOMPARE(line.simplified().split(' ').mid(1, 5), (QList<QByteArray>{"GRUNetPack", "none", "4", "128", "30"}));
+        // A manifest without a training record is named.
+        const QString baseline = m_tmp.filePath(QStringLiteral("baseline.aubsmodel"));
+        QVERIFY(QFile::copy(QStringLiteral(AUBS_SOURCE_DIR "/resources/models/facs_to_arkit_baseline.json"), baseline));
+        const test::CliRun bad = test::runAubs({QStringLiteral("merge"), baseline});
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY2(bad.err.contains("baseline.aubsmodel") && bad.err.contains("no \"training\" record"), bad.err.constData());
+    }
+
     void badInputExitsTwoAndWritesNothing()
     {
         const QString out = m_tmp.filePath(QStringLiteral("bad.pth"));
