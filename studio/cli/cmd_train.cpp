@@ -241,6 +241,17 @@ int run(const QStringList &args)
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
 
+    if (parser.isSet(QStringLiteral("resume"))) {
+        // A resumed run continues with the options and split saved in its state.
+        QStringList ignored;
+        for (const char *o : {"split", "split-seed", "fractions", "hidden", "batch", "loss", "lr", "weight-decay", "scheduler",
+                              "step-size", "milestones", "gamma", "t-max", "patience", "epochs", "dropout", "init", "shuffle",
+                              "seed", "threads", "keep"})
+            if (parser.isSet(QLatin1String(o)))
+                ignored << QStringLiteral("--") + QLatin1String(o);
+        if (!ignored.isEmpty())
+            cli::printError(tr("aubs train: --resume continues with the run's saved options; ignored: %1").arg(ignored.join(QStringLiteral(" "))));
+    }
     QJsonArray outcomes;
     if (!parser.isSet(QStringLiteral("sweep"))) {
         outcomes.append(runOne(requestFrom(parser), QString()));
