@@ -5,6 +5,7 @@
 #   align/   signal processing and lag estimation
 #   metrics/ the paper's metrics and better ones beside them
 #   infer/   GRU inference and checkpoint reading
+#   train/   training: the split, the data, checkpoint and manifest writers
 #   avatar/  glTF loading and morph-target evaluation
 #   report/  comparison reports
 #   project/ project files (.aubs)
