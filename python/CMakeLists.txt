@@ -9,7 +9,8 @@ pybind11_add_module(_aubs MODULE
   src/align.cpp
   src/metrics.cpp
   src/models.cpp
-  src/annotations.cpp)
+  src/annotations.cpp
+  src/training.cpp)
 target_link_libraries(_aubs PRIVATE aubs_core)
 # Python.h names a struct member `slots`, which Qt defines as a macro.
 target_compile_definitions(_aubs PRIVATE QT_NO_KEYWORDS)

@@ -8,6 +8,8 @@ metrics, inference with the paper's GRU, and ELAN files, with NumPy in and out.
     >>> au_in, shapes = aubs.correct(au, gt, est.max_lag)       # the training pair
     >>> pred = aubs.Model.load("GRUNetPack_RMSELoss_whole.pth").predict(au)
     >>> aubs.metrics(gt, pred)["r2"]
+    >>> parts = aubs.split(keys)                                # the paper's split, PyTorch-exact
+    >>> aubs.train(pairs="aligned/", out="mine.pth", epochs=50)  # as `aubs train`
 
 Every call that reads files or computes releases the GIL; read_many, lag_table, metrics_folder
 and Model.predict_many run on the library's own threads. Bad input raises aubs.FileError (a
@@ -18,12 +20,12 @@ from dataclasses import dataclass
 from typing import Dict, List, Optional, Tuple, Union
 
 from . import _aubs
-from ._aubs import FileError, Model, Stream, Track, eaf, read, read_many
+from ._aubs import FileError, Model, Stream, Track, eaf, read, read_many, split, train
 
 __version__ = _aubs.__version__
 __all__ = [
     "FileError", "Track", "read", "read_many", "LagEstimate", "lag", "lag_table", "correct",
-    "metrics", "metrics_folder", "Model", "Stream", "eaf",
+    "metrics", "metrics_folder", "Model", "Stream", "eaf", "split", "train",
 ]
 
 

@@ -32,5 +32,6 @@ void registerAlign(py::module_ &m);
 void registerMetrics(py::module_ &m);
 void registerModels(py::module_ &m);
 void registerAnnotations(py::module_ &m);
+void registerTraining(py::module_ &m);
 
 }  // namespace aubs::python

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_aubs, m)
     aubs::python::registerMetrics(m);
     aubs::python::registerModels(m);
     aubs::python::registerAnnotations(m);
+    aubs::python::registerTraining(m);
 }
