@@ -1,6 +1,8 @@
 """aubs.read against the C++ command line's `aubs inspect --json` on every committed track file,
 the NumPy views shared without a copy, from_numpy and to_pandas."""
 
+import json
+
 import numpy as np
 import pytest
 
@@ -88,7 +90,20 @@ def generated(tmp_path_factory):
                                                        for row in rng.random((40, 3))) + "\n")
     npy = folder / "emotalk.npy"
     np.save(npy, rng.random((30, 52)).astype(np.float32))
-    return [plain, npy]
+    alphabetical = sorted(aubs.read(npy).channels)  # MediaPipe's 51: ARKit's names without tongueOut
+    mp_names = ["_neutral"] + [n for n in alphabetical if n != "tongueOut"]
+    mp_csv = folder / "mediapipe.csv"
+    mp_csv.write_text("timestamp_ms," + ",".join(mp_names) + "\n" + "\n".join(
+        f"{40 * i}," + ",".join(f"{v:.8g}" for v in rng.random(len(mp_names))) for i in range(25)) + "\n")
+    mp_json = folder / "mediapipe.json"
+    mp_json.write_text(json.dumps([{"timestamp_ms": 40 * i, "blendshapes": [
+        {"category_name": n, "score": float(v)} for n, v in zip(mp_names, rng.random(len(mp_names)))]}
+        for i in range(12)]))
+    a2f = folder / "audio2face.json"
+    a2f.write_text(json.dumps({"exportFps": 60, "trackPath": "/World/audio.wav", "numPoses": 3, "numFrames": 8,
+                               "facsNames": ["eyeBlinkLeft", "jawOpen", "mouthSmileLeft"],
+                               "weightMat": rng.random((8, 3)).round(4).tolist()}))
+    return [plain, npy, mp_csv, mp_json, a2f]
 
 
 def test_generated_formats_match_inspect(generated, cli):
@@ -98,4 +113,5 @@ def test_generated_formats_match_inspect(generated, cli):
         assert (info["samples"], info["channels"], info["format"]) == (len(track), len(track.channels), track.source["format"])
         assert info["channel_names"] == track.channels
         assert track.rate == pytest.approx(info["rate_hz"])
-    assert aubs.read(generated[1]).source["format"] == "emotalk-npy"
+    assert [aubs.read(p).source["format"] for p in generated] == [
+        "plain", "emotalk-npy", "mediapipe-csv", "mediapipe-json", "audio2face-json"]
