@@ -6,6 +6,7 @@
 #   align/      signal processing and lag estimation
 #   metrics/    the paper's metrics and better ones beside them
 #   infer/      GRU inference and checkpoint reading
+#   train/      training: BPTT, Adam, schedules, the split, the data, checkpoint and manifest writers
 #   avatar/     glTF loading and morph-target evaluation
 #   render/     offscreen VTK rendering: its own library (aubs_render), not in the headless build
 #   report/     comparison reports

@@ -16,11 +16,15 @@ BUILD_PACKAGES=(
   fonts-noto-cjk
   # Qt's own strings (--help's "Usage:", dialog buttons) in the interface language.
   qt6-translations-l10n
+  # The aubs Python module (python/).
+  python3-dev pybind11-dev python3-numpy
 )
 # For tests and screenshots in a virtual X display.
-TEST_PACKAGES=(xvfb xauth
-  slurm-wlm munge  # tests/cluster: a real single-node Slurm started by test_slurm
-)
+TEST_PACKAGES=(xvfb xauth)
+# tests/cluster: a real single-node Slurm started by test_slurm.
+TEST_PACKAGES+=(slurm-wlm munge)
+# python/tests: the module against SciPy and pandas.
+TEST_PACKAGES+=(python3-pytest python3-scipy python3-pandas)
 
 wanted=("${BUILD_PACKAGES[@]}")
 if [[ "${1:-}" == "--with-test-tools" ]]; then
