@@ -2,6 +2,7 @@
 # data; `cpack -G DEB` in the build folder (the `package` target) writes two Debian packages:
 #   aubs         the command line (/usr/bin/aubs): all a cluster node needs
 #   aubs-studio  the studio (/usr/bin/aubs-studio) with its bundled demo and avatar; depends on aubs
+#   python3-aubs the Python module (`import aubs`, python/), when it is built
 # Their library dependencies come from dpkg-shlibdeps (dpkg-dev), plus the run-time pieces no
 # library names (Qt's X11 platform plugin, Mesa's drivers, a CJK font). scripts/check-package.sh
 # builds, installs and runs them (CI's .ci/run). The headless build (AUBS_BUILD_GUI=OFF) packages aubs alone.
@@ -30,6 +31,9 @@ set(CPACK_COMPONENTS_ALL cli)
 if(TARGET aubs-studio)
   list(APPEND CPACK_COMPONENTS_ALL studio)
 endif()
+if(TARGET _aubs)
+  list(APPEND CPACK_COMPONENTS_ALL python)
+endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # <name>_<version>-<release>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_STRIP_FILES ON)  # the debug info stays in the build folder
@@ -48,6 +52,14 @@ set(CPACK_DEBIAN_STUDIO_DESCRIPTION "studio for research on facial action units 
 set(CPACK_DEBIAN_STUDIO_PACKAGE_DEPENDS "aubs (= ${PROJECT_VERSION}-1), qt6-qpa-plugins, libgl1-mesa-dri, fonts-noto-cjk | fonts-ipafont")
 # `aubs render` needs an X display (xvfb-run); Qt's own strings in Japanese come from Qt's catalogues.
 set(CPACK_DEBIAN_CLI_PACKAGE_RECOMMENDS "xvfb, qt6-translations-l10n")
+set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME "python3-aubs")
+set(CPACK_DEBIAN_PYTHON_DESCRIPTION "aubs-studio's core in Python: import aubs
+ The readers of every OpenFace, Live Link Face and blend-shape format, the paper's lag and
+ metrics, GRU inference and training, and ELAN files, with NumPy arrays in and out.")
+# Built for Debian 12's python3 (3.11) and its NumPy, which it imports at run time.
+set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS "python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
+set(CPACK_DEBIAN_PYTHON_PACKAGE_SUGGESTS "python3-pandas")
 include(CPack)
 cpack_add_component(cli DISPLAY_NAME "aubs command line")
 cpack_add_component(studio DISPLAY_NAME "aubs-studio" DEPENDS cli)
+cpack_add_component(python DISPLAY_NAME "aubs Python module")

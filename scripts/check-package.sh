@@ -12,8 +12,10 @@ fail() { echo "check-package: $*" >&2; exit 1; }
 
 targets=(aubs)
 if grep -q '^AUBS_BUILD_GUI:BOOL=ON' "$build/CMakeCache.txt"; then targets+=(aubs-studio); fi
-cmake --build "$build" --parallel "${AUBS_BUILD_JOBS:-$(nproc)}" --target "${targets[@]}"
-rm -f "$build"/aubs_*.deb "$build"/aubs-studio_*.deb
+build_targets=("${targets[@]}")
+if [[ -d "$build/python" ]]; then targets+=(python3-aubs); build_targets+=(_aubs); fi
+cmake --build "$build" --parallel "${AUBS_BUILD_JOBS:-$(nproc)}" --target "${build_targets[@]}"
+rm -f "$build"/aubs_*.deb "$build"/aubs-studio_*.deb "$build"/python3-aubs_*.deb
 (cd "$build" && cpack -G DEB >/dev/null)
 debs=()
 for t in "${targets[@]}"; do
@@ -47,5 +49,11 @@ if [[ " ${targets[*]} " == *" aubs-studio "* ]]; then
   (cd "$(mktemp -d)" && xvfb-run -a -s "-screen 0 1920x1080x24" /usr/bin/aubs-studio --demo --size 1280x800 --screenshot "$shot")
   [[ -s "$shot" ]] || fail "the installed aubs-studio wrote no screenshot"
   echo "check-package: the installed studio opened its demo ($shot)"
+fi
+if [[ " ${targets[*]} " == *" python3-aubs "* ]]; then
+  # -s: without the user site folder, whose .pth names the build tree (scripts/build.sh).
+  out="$(cd "$(mktemp -d)" && /usr/bin/python3 -s -c "import aubs; print(aubs.__file__); print(len(aubs.read('$capture')))")"
+  [[ "$out" == /usr/lib/python3*"/aubs/__init__.py"* ]] || fail "the installed module is not the one imported: $out"
+  echo "check-package: the installed python3-aubs reads the capture ($(tail -1 <<<"$out") frames)"
 fi
 echo "check-package: ${debs[*]##*/} install and run"
