@@ -337,8 +337,19 @@ LagEstimate estimateLag(const Track &reference, const Track &target, const LagOp
     double lagRate = targetRate;
     if (options.timeBase == TimeBase::Timestamps) {
         lagRate = options.resampleRateHz > 0 ? options.resampleRateHz : std::max(refRate, targetRate);
+        // The grid is sized by the tracks' span and the rate a user chose: bounded before allocating
+        // (10 million points, 46 min at 3600 Hz, 2.8 h at 1000 Hz; a few hundred MB for the correlation).
+        constexpr double kMaxGridPoints = 1e7;
         auto gridCount = [&](const Track &t) {
-            return int(std::floor((t.endTime() - t.startTime()) * lagRate + 1e-9)) + 1;
+            const double n = std::floor((t.endTime() - t.startTime()) * lagRate + 1e-9) + 1;
+            if (!(n <= kMaxGridPoints))
+                failOn(t, QStringLiteral("%1 s at %2 Hz is %3 grid points, more than the %4 the lag resamples to "
+                                         "(lower the rate)")
+                              .arg(t.endTime() - t.startTime())
+                              .arg(lagRate)
+                              .arg(n, 0, 'g', 6)
+                              .arg(kMaxGridPoints, 0, 'g', 6));
+            return int(n);
         };
         const int na = gridCount(reference), nb = gridCount(target);
         for (size_t c = 0; c < a.size(); ++c) {

@@ -1,12 +1,12 @@
 #include "core/align/lag_table.h"
 
 #include "core/align/paper_correction.h"
+#include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
 #include "core/io/format.h"
 
 #include <QDirIterator>
 #include <QFileInfo>
-#include <QSaveFile>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -178,9 +178,7 @@ QString lagTableText(const std::vector<LagRow> &rows, bool confidence)
 void writeLagTable(const QString &path, const std::vector<LagRow> &rows, bool confidence)
 {
     const QByteArray bytes = lagTableText(rows, confidence).toUtf8();
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit())
-        throw FileError(path, QStringLiteral("cannot write the lag table: %1").arg(f.errorString()));
+    writeFileAtomically(path, bytes);
 }
 
 }  // namespace aubs::align

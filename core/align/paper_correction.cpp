@@ -1,12 +1,13 @@
 #include "core/align/paper_correction.h"
 
 #include "core/align/smoothing.h"
+#include "core/io/atomic_write.h"
 #include "core/io/blendshape_writer.h"
 #include "core/io/file_error.h"
 #include "core/model/vocabulary.h"
 
 #include <QDir>
-#include <QSaveFile>
+#include <QFileInfo>
 #include <charconv>
 #include <string>
 
@@ -67,10 +68,7 @@ void writeAuCsv(const QString &path, const Track &t)
         }
         text += '\n';
     }
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) != qint64(text.size()) ||
-        !f.commit())
-        throw FileError(path, QStringLiteral("cannot write: %1").arg(f.errorString()));
+    writeFileAtomically(path, QByteArray(text.data(), qsizetype(text.size())));
 }
 
 }  // namespace
@@ -91,13 +89,20 @@ AlignedPair paperCorrection(const Track &openFace, const Track &arkit, int maxLa
             smoothedSlice(arkit, shapes, 1.0, window, drop, rows)};
 }
 
+QStringList paperPairFiles(const QString &dir, const QString &key)
+{
+    return {QDir(dir).filePath(QStringLiteral("ground_truth/") + key + QStringLiteral(".csv")),
+            QDir(dir).filePath(QStringLiteral("au/") + key + QStringLiteral(".csv"))};
+}
+
 void writePaperPair(const QString &dir, const QString &key, const AlignedPair &pair)
 {
-    for (const QString &sub : {QStringLiteral("ground_truth"), QStringLiteral("au")})
-        if (!QDir().mkpath(QDir(dir).filePath(sub)))
-            throw FileError(QDir(dir).filePath(sub), QStringLiteral("cannot create the folder"));
-    writePaperCsv(pair.target, QDir(dir).filePath(QStringLiteral("ground_truth/") + key + QStringLiteral(".csv")));
-    writeAuCsv(QDir(dir).filePath(QStringLiteral("au/") + key + QStringLiteral(".csv")), pair.reference);
+    const QStringList files = paperPairFiles(dir, key);
+    for (const QString &file : files)
+        if (!QDir().mkpath(QFileInfo(file).path()))
+            throw FileError(QFileInfo(file).path(), QStringLiteral("cannot create the folder"));
+    writePaperCsv(pair.target, files[0]);
+    writeAuCsv(files[1], pair.reference);
 }
 
 }  // namespace aubs::align

@@ -5,6 +5,7 @@
 #include "core/model/track.h"
 
 #include <QString>
+#include <QStringList>
 
 namespace aubs::align {
 
@@ -24,5 +25,7 @@ AlignedPair paperCorrection(const Track &openFace, const Track &arkit, int maxLa
 // whole_test_dataset files) and <dir>/au/<key>.csv (AU01_r ... AU45_r, the model's input),
 // no index or time column, float32 values in their shortest exact form. Throws FileError.
 void writePaperPair(const QString &dir, const QString &key, const AlignedPair &pair);
+// The two files writePaperPair writes: ground_truth/<key>.csv and au/<key>.csv under dir.
+QStringList paperPairFiles(const QString &dir, const QString &key);
 
 }  // namespace aubs::align

@@ -189,6 +189,17 @@ AgreementReport agreeBetweenCoders(const Tier &reference, const Tier &other, dou
         const auto na = facs::auNumber(a), nb = facs::auNumber(b);
         return na && nb ? *na < *nb : na.has_value() && !nb.has_value();
     });
+    // The grid is sized by the codings' extent and the rate: bounded before allocating (10
+    // million frames are 3.9 days at 30 fps, about 250 MB of grid and coverage).
+    constexpr double kMaxFrames = 1e7;
+    if (!(std::ceil(to * rate) - std::floor(from * rate) <= kMaxFrames))
+        throw std::invalid_argument(QStringLiteral("the codings span %1 to %2 s; at %3 Hz that is more than the %4 frames "
+                                                   "an agreement compares (lower --rate)")
+                                        .arg(from)
+                                        .arg(to)
+                                        .arg(rate)
+                                        .arg(kMaxFrames, 0, 'g', 6)
+                                        .toStdString());
     const qint64 firstFrame = qint64(std::floor(from * rate));
     const qint64 lastFrame = qint64(std::ceil(to * rate));  // exclusive
     std::vector<double> centres;

@@ -195,8 +195,15 @@ private:
             if (m_slotIndex.contains(id))
                 fail(tr("time slot %1 is defined twice").arg(id));
             std::optional<qint64> value;
-            if (hasAttr("TIME_VALUE"))
+            if (hasAttr("TIME_VALUE")) {
                 value = integer(attr("TIME_VALUE"), "TIME_VALUE");
+                // Times size the frame grids of agreement and windows: bounded here, 7 days.
+                constexpr double kMaxSeconds = 7 * 24 * 3600;
+                if (*value < 0 || double(*value) * m_unit > kMaxSeconds)
+                    fail(tr("TIME_VALUE %1 is outside 0 to %2 time units (7 days)")
+                             .arg(*value)
+                             .arg(qint64(kMaxSeconds / m_unit)));
+            }
             m_slotIndex.insert(id, int(m_slots.size()));
             m_slots.push_back(value);
             m_reader.skipCurrentElement();

@@ -2,13 +2,13 @@
 
 #include "core/annotation/eaf.h"
 #include "core/annotation/eaf_conventions.h"
+#include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
 
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QHash>
 #include <QLocale>
-#include <QSaveFile>
 #include <QXmlStreamReader>
 #include <QXmlStreamWriter>
 #include <algorithm>
@@ -470,9 +470,7 @@ QByteArray eafBytes(const AnnotationSet &set, QStringList *notes)
 void writeEaf(const AnnotationSet &set, const QString &path, QStringList *notes)
 {
     const QByteArray bytes = eafBytes(set, notes);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
-        throw FileError(path, tr("cannot write: %1").arg(file.errorString()));
+    writeFileAtomically(path, bytes);
 }
 
 }  // namespace aubs::annotation

@@ -16,4 +16,5 @@ target_sources(aubs_core PRIVATE
   format.cpp
   blendshape_writer.cpp
   video_probe.cpp
+  video_output.cpp
   batch_loader.cpp)

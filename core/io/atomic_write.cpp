@@ -158,14 +158,41 @@ bool sameFile(const QString &a, const QString &b)
     return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
+namespace {
+
+// Whether path lies inside folder (canonical paths: links resolved), at any depth.
+bool isInside(const QString &path, const QString &folder)
+{
+    const QString p = QFileInfo(path).canonicalFilePath(), f = QFileInfo(folder).canonicalFilePath();
+    return !p.isEmpty() && !f.isEmpty() && p.startsWith(f == QLatin1String("/") ? f : f + QLatin1Char('/'));
+}
+
+}  // namespace
+
 void refuseOutputOntoInputs(const QString &output, const QStringList &inputs)
 {
+    if (output.isEmpty())
+        return;
     const QString outAbs = QFileInfo(output).absoluteFilePath();
     for (const QString &input : inputs) {
         if (input.isEmpty())
             continue;
         if (sameFile(output, input) || QFileInfo(input).absoluteFilePath() == outAbs)
             throw FileError(output, tr("is also an input (%1): an output never replaces an input").arg(input));
+        if (QFileInfo(input).isDir() && QFileInfo::exists(output) && isInside(output, input))
+            throw FileError(output, tr("is a file inside the input folder %1: an output never replaces an input").arg(input));
+    }
+}
+
+void refuseOutputFolderOntoInputs(const QString &folder, const QStringList &inputs)
+{
+    for (const QString &input : inputs) {
+        if (input.isEmpty() || !QFileInfo::exists(input))
+            continue;
+        const bool inputIsDir = QFileInfo(input).isDir();
+        if (sameFile(folder, input) || (inputIsDir && isInside(folder, input)) || isInside(input, folder))
+            throw FileError(folder, tr("is or shares an input folder (%1): its files could replace inputs; choose "
+                                       "a folder apart from the inputs").arg(input));
     }
 }
 

@@ -55,9 +55,15 @@ private:
 // spellings of one path included).
 bool sameFile(const QString &a, const QString &b);
 
-// Throws FileError naming output when it is one of inputs (by path, link or inode), before
-// anything is read or written: an output must never destroy an input.
+// Throws FileError naming output when it is one of inputs (by path, link or inode), or when an
+// input is a folder and output is an existing file inside it (at any depth), before anything is
+// read or written: an output must never destroy an input. A new file inside an input folder is
+// allowed (it replaces nothing). An empty output (an option not given) is no output.
 void refuseOutputOntoInputs(const QString &output, const QStringList &inputs);
+
+// For an output folder whose files are named later: throws FileError when the folder is one of
+// the input folders, lies inside one, or holds one (its files could replace inputs).
+void refuseOutputFolderOntoInputs(const QString &folder, const QStringList &inputs);
 
 // The system's message for errno e ("No space left on device"), never "Unknown error".
 QString systemErrorText(int e);

@@ -1,12 +1,12 @@
 #include "core/io/blendshape_writer.h"
 
 #include "core/io/blendshape_columns.h"
+#include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
 #include "core/io/timecode.h"
 #include "core/model/vocabulary.h"
 
 #include <QCoreApplication>
-#include <QSaveFile>
 #include <charconv>
 #include <cmath>
 
@@ -71,11 +71,7 @@ void appendValues(QByteArray &out, const Track &track, int sample, const std::ve
 
 void commit(const QByteArray &bytes, const QString &path)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        throw FileError(path, tr("cannot write: %1").arg(f.errorString()));
-    if (f.write(bytes) != bytes.size() || !f.commit())
-        throw FileError(path, tr("write failed: %1").arg(f.errorString()));
+    writeFileAtomically(path, bytes);
 }
 
 }  // namespace

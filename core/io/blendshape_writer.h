@@ -1,5 +1,5 @@
 #pragma once
-// Writers of blend-shape tracks (see docs/io.md, "Writers"). Both write atomically (QSaveFile:
+// Writers of blend-shape tracks (see docs/io.md, "Writers"). Both write atomically (writeFileAtomically:
 // the old file stays until the new one is complete) and print floats in their shortest form
 // that reads back to the same float, so a write-read round trip is exact.
 

@@ -257,6 +257,14 @@ void CsvReader::parseRow(std::string_view line, const RowPlan &plan, float *out,
                 const CellStatus status = parseCell(cell, v);
                 if (status == CellStatus::Invalid) {
                     const QString name = qsizetype(f) < plan.names.size() ? plan.names[qsizetype(f)] : QString();
+                    // A number too large for float32 (1e39, 1e308) is a number: say what is wrong with it.
+                    double wide = 0;
+                    const std::string trimmed = QByteArray(cell.data(), qsizetype(cell.size())).trimmed().toStdString();
+                    const auto [wideEnd, wideEc] = std::from_chars(trimmed.data(), trimmed.data() + trimmed.size(), wide);
+                    if (wideEc == std::errc() && wideEnd == trimmed.data() + trimmed.size() && std::isfinite(wide))
+                        fail(QCoreApplication::translate("aubs", "'%1' in column '%2' is outside float32 range (magnitude at most 3.4e38)")
+                                 .arg(fieldText(cell), name),
+                             qint64(f) + 1);
                     fail(QCoreApplication::translate("aubs", "expected a finite number in column '%1', found '%2'")
                              .arg(name, fieldText(cell)),
                          qint64(f) + 1);

@@ -102,7 +102,7 @@ Track parseEmoTalkNpy(const QByteArray &bytes, const QString &path, const ReadOp
                                   .arg(rows)
                                   .arg(cols)
                                   .arg(h.descr)
-                                  .arg(qint64(need))
+                                  .arg(double(need), 0, 'g', 4)
                                   .arg(bytes.size() - h.dataOffset));
     checkAllocationFits(path, rows, cols);
 

@@ -8,10 +8,12 @@
 #include "core/io/blendshape_table_reader.h"
 #include "core/io/emotalk_npy_reader.h"
 #include "core/io/json_blendshape_readers.h"
+#include "core/model/name_normaliser.h"
 
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
+#include <sys/stat.h>
 #include <array>
 
 namespace aubs {
@@ -82,8 +84,17 @@ Format detectCsv(const QByteArray &head, const QString &path)
             return Format::LiveLinkFace;
         if (looksLikeOpenFaceHeader(header))
             return Format::OpenFace;
-        // Throws (caught below: Unknown) when no blend shape maps.
-        const BlendShapeColumns columns = mapBlendShapeColumns(header, path);
+        // Throws when no blend shape maps (Unknown), or when some do but the header is wrong (two
+        // columns for one shape): then it is a plain file, whose reader says what is wrong.
+        BlendShapeColumns columns;
+        try {
+            columns = mapBlendShapeColumns(header, path);
+        } catch (const FileError &) {
+            const bool someMap = std::any_of(header.begin(), header.end(), [](const QString &h) {
+                return names::blendShape(h.trimmed()).has_value();
+            });
+            return someMap ? Format::PlainBlendShapes : Format::Unknown;
+        }
         if (has("Timecode")) {
             // A Timecode column of HH:MM:SS:FF or date-times is Live Link Face without its count
             // column (the paper's preprocessed captures); seconds make it a plain file.
@@ -190,6 +201,26 @@ Track readTrack(const QString &path, Format format, const ReadOptions &options)
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
         throw FileError(path, tr("cannot open: %1").arg(f.errorString()));
+    if (f.isSequential()) {
+        // A FIFO or a process substitution (<(...)) has no size to ask: read it to its end, bounded.
+        // A device (/dev/zero, /dev/urandom) has no end: refused.
+        struct stat st {};
+        if (::fstat(f.handle(), &st) == 0 && (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)))
+            throw FileError(path, tr("is a device, not a file"));
+        QByteArray all;
+        for (;;) {
+            const QByteArray chunk = f.read(1 << 20);
+            if (chunk.isEmpty())
+                break;
+            all += chunk;
+            checkFileSize(path, all.size(), kMaxTextFileBytes);
+        }
+        if (f.error() != QFileDevice::NoError)
+            throw FileError(path, tr("read error: %1").arg(f.errorString()));
+        if (all.isEmpty())
+            throw FileError(path, tr("the pipe (FIFO) gave no data"));
+        return parseTrack(all, path, format, options);
+    }
     const qint64 size = f.size();
     // Fresh memory costs a page fault per 4 KiB (expensive in VMs): a batch of 1,500 files spent
     // more time faulting than parsing. So each thread reuses one buffer for files up to 64 MiB;

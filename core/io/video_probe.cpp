@@ -9,6 +9,15 @@
 
 namespace aubs {
 
+namespace {
+
+bool canReadFrame(cv::VideoCapture &cap, int frame)
+{
+    return cap.set(cv::CAP_PROP_POS_FRAMES, frame) && cap.grab();
+}
+
+}  // namespace
+
 VideoInfo probeVideo(const QString &path)
 {
     const auto tr = [](const char *text) { return QCoreApplication::translate("aubs", text); };
@@ -31,6 +40,30 @@ VideoInfo probeVideo(const QString &path)
         throw FileError(path, tr("the video reports no frames"));
     info.frameCount = int(std::llround(frames));
     return info;
+}
+
+void checkVideoComplete(const VideoInfo &info)
+{
+    const auto tr = [](const char *text) { return QCoreApplication::translate("aubs", text); };
+    const QString &path = info.path;
+    cv::VideoCapture cap(QFileInfo(path).absoluteFilePath().toStdString(), cv::CAP_FFMPEG);
+    if (!cap.isOpened())
+        throw FileError(path, tr("OpenCV's FFmpeg backend cannot open this file as a video"));
+    // The count is what the container's index promises; a file cut short (a copy stopped half
+    // way, a full disk) keeps the index of the whole. The last frame tells: when it cannot be
+    // read, the last one that can is found by bisection (seeks, each decoding one frame).
+    if (!canReadFrame(cap, info.frameCount - 1)) {
+        int readable = 0, unreadable = info.frameCount - 1;  // frame 0 was opened, so assume it reads
+        if (!canReadFrame(cap, 0))
+            throw FileError(path, tr("the container promises %1 frames but none can be read: the file is damaged or "
+                                     "truncated").arg(info.frameCount));
+        while (unreadable - readable > 1) {
+            const int mid = readable + (unreadable - readable) / 2;
+            (canReadFrame(cap, mid) ? readable : unreadable) = mid;
+        }
+        throw FileError(path, tr("the container promises %1 frames but only the first %2 can be read: the file is "
+                                 "truncated").arg(info.frameCount).arg(readable + 1));
+    }
 }
 
 }  // namespace aubs

@@ -12,4 +12,8 @@ namespace aubs {
 // reports no frame rate or no frames.
 VideoInfo probeVideo(const QString &path);
 
+// Throws FileError when the last frame the container promises cannot be read (a file cut short
+// keeps the index of the whole), naming how many frames can. Decodes a few frames (bisection).
+void checkVideoComplete(const VideoInfo &info);
+
 }  // namespace aubs

@@ -1,11 +1,13 @@
 #include "core/metrics/video_similarity.h"
 
 #include "core/io/file_error.h"
+#include "core/io/video_output.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -134,7 +136,9 @@ VideoComparison compareVideos(const QString &pathA, const QString &pathB, const 
     out.framesB = int(b.get(cv::CAP_PROP_FRAME_COUNT));
     out.fps = a.get(cv::CAP_PROP_FPS);
     const int total = std::min(out.framesA, out.framesB);
-    cv::VideoWriter writer;
+    std::optional<VideoOutput> differenceVideo;
+    if (!o.differenceVideoPath.isEmpty())
+        differenceVideo.emplace(o.differenceVideoPath, a.get(cv::CAP_PROP_FPS) > 0 ? a.get(cv::CAP_PROP_FPS) : 30.0);
     cv::Mat fa, fb, ga, gb, map;
     double ssimSum = 0, psnrSum = 0;
     int psnrCount = 0;
@@ -179,15 +183,8 @@ VideoComparison compareVideos(const QString &pathA, const QString &pathB, const 
                 cv::resize(out.worstFramePanel, out.worstFramePanel, {}, 1440.0 / out.worstFramePanel.cols,
                            1440.0 / out.worstFramePanel.cols, cv::INTER_AREA);
         }
-        if (!o.differenceVideoPath.isEmpty()) {
-            if (!writer.isOpened()) {
-                writer.open(o.differenceVideoPath.toStdString(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-                            out.fps > 0 ? out.fps : 30.0, fa.size());
-                if (!writer.isOpened())
-                    throw FileError(o.differenceVideoPath, tr("cannot be written as an MPEG-4 video"));
-            }
-            writer.write(boxed);
-        }
+        if (differenceVideo)
+            differenceVideo->write(boxed);
         ssimSum += f.ssim;
         if (std::isfinite(f.psnr)) {
             psnrSum += f.psnr;
@@ -199,6 +196,8 @@ VideoComparison compareVideos(const QString &pathA, const QString &pathB, const 
         if (o.progress)
             o.progress(i + 1, total);
     }
+    if (differenceVideo && differenceVideo->frames() > 0)
+        differenceVideo->finish();
     const double nan = std::numeric_limits<double>::quiet_NaN();
     out.meanSsim = out.frames.empty() ? nan : ssimSum / double(out.frames.size());
     out.meanPsnr = psnrCount > 0 ? psnrSum / psnrCount : (out.frames.empty() ? nan : std::numeric_limits<double>::infinity());

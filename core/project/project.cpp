@@ -1,6 +1,7 @@
 #include "core/project/project.h"
 
 #include "core/io/file_bytes.h"
+#include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
 #include "core/project/project_limits.h"
 #include "core/io/format.h"
@@ -12,7 +13,6 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 #include <cmath>
 
 namespace aubs {
@@ -227,16 +227,21 @@ LoadedProject projectFromJson(const QJsonObject &root, const QString &projectDir
     return out;
 }
 
+QStringList projectSourceFiles(const Project &project)
+{
+    QStringList files;
+    for (const RecordingTrack &t : project.recording.tracks)
+        files << trackPath(t);
+    return files;
+}
+
 void saveProject(const Project &project, const QString &path)
 {
+    refuseOutputOntoInputs(path, projectSourceFiles(project));
     const QFileInfo info(path);
     const QByteArray bytes =
         QJsonDocument(projectToJson(project, info.absolutePath())).toJson(QJsonDocument::Indented);
-    QSaveFile out(path);
-    if (!out.open(QIODevice::WriteOnly))
-        throw FileError(path, Text::tr("cannot write: %1").arg(out.errorString()));
-    if (out.write(bytes) != bytes.size() || !out.commit())
-        throw FileError(path, Text::tr("cannot write: %1").arg(out.errorString()));
+    writeFileAtomically(path, bytes);
 }
 
 LoadedProject loadProject(const QString &path)

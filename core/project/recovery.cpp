@@ -1,6 +1,7 @@
 #include "core/project/recovery.h"
 
 #include "core/io/file_bytes.h"
+#include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
 #include "core/project/project_limits.h"
 
@@ -10,7 +11,6 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 #include <QUuid>
 #include <algorithm>
 
@@ -59,10 +59,7 @@ void RecoveryStore::write(const Project &project, const QString &originalProject
     QJsonObject json = projectToJson(project, m_folder);
     json.insert("recovery", QJsonObject{{"original", originalProject},
                                         {"saved_at", QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs)}});
-    QSaveFile out(m_file);
-    const QByteArray bytes = QJsonDocument(json).toJson(QJsonDocument::Compact);
-    if (!out.open(QIODevice::WriteOnly) || out.write(bytes) != bytes.size() || !out.commit())
-        throw FileError(m_file, Text::tr("cannot write the recovery file: %1").arg(out.errorString()));
+    writeFileAtomically(m_file, QJsonDocument(json).toJson(QJsonDocument::Compact));
 }
 
 void RecoveryStore::discard()
@@ -93,7 +90,7 @@ std::vector<RecoveryEntry> RecoveryStore::pending() const
             e.trackCount = int(json.value("tracks").toArray().size());
             out.push_back(e);
         } catch (const FileError &) {
-            // Not written by this studio (QSaveFile never leaves a partial file): not offered.
+            // Not written by this studio (its writer never leaves a partial file): not offered.
         }
     }
     std::sort(out.begin(), out.end(), [](const auto &a, const auto &b) { return a.savedAt > b.savedAt; });

@@ -4,8 +4,7 @@ find_package(X11 REQUIRED)  # to check for a display before VTK's GLX window wou
 add_library(aubs_render STATIC
   avatar_scene.cpp
   scene_setup.cpp
-  offscreen_renderer.cpp
-  video_output.cpp)
+  offscreen_renderer.cpp)
 target_link_libraries(aubs_render
   PUBLIC aubs_core VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
          VTK::RenderingFreeType VTK::InteractionStyle

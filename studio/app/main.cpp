@@ -3,6 +3,9 @@
 //               [--screenshot FILE.png] [--lang en|ja] [--dataset FOLDER] [--raise PANEL...] [FILES...]
 // --screenshot renders the window as it would appear (after the video frames are decoded) and exits.
 #include "autosave.h"
+#include "core/io/atomic_write.h"
+#include "core/io/file_error.h"
+#include "core/project/project.h"
 #include "language.h"
 #include "main_window.h"
 #include "widgets/avatar/vtk_gl_widget.h"
@@ -11,6 +14,8 @@
 #include <QSurfaceFormat>
 
 #include <QApplication>
+#include <QBuffer>
+#include <QFileInfo>
 #include <QCommandLineParser>
 #include <QDockWidget>
 #include <QEventLoop>
@@ -158,8 +163,18 @@ int main(int argc, char **argv)
         if (!window.settle())
             QTextStream(stderr) << "aubs-studio: the video did not settle in 10 s; the screenshot may be stale\n";
         const QString file = parser.value(shot);
-        if (!window.grab().save(file))
-            return fail(QStringLiteral("cannot write %1").arg(file));
+        // Encoded in memory (the format from the suffix), then written by the one atomic writer.
+        const QByteArray format = QFileInfo(file).suffix().isEmpty() ? QByteArray("PNG") : QFileInfo(file).suffix().toLatin1();
+        QBuffer png;
+        png.open(QIODevice::WriteOnly);
+        if (!window.grab().save(&png, format.constData()))
+            return fail(QStringLiteral("cannot encode %1").arg(file));
+        try {
+            aubs::refuseOutputOntoInputs(file, aubs::projectSourceFiles(window.session().project()));
+            aubs::writeFileAtomically(file, png.data());
+        } catch (const aubs::FileError &e) {
+            return fail(e.toString());
+        }
         return opened ? 0 : 2;
     }
     if (const QString mode = qEnvironmentVariable("AUBS_TEST_EDIT_LOOP"); !mode.isEmpty())

@@ -1,6 +1,11 @@
 #include "cli_support.h"
 
+#include "core/io/atomic_write.h"
+
+#include <QSet>
 #include <QThread>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <unistd.h>
 
@@ -12,6 +17,24 @@ std::vector<Command> &registry()
 {
     static std::vector<Command> list;
     return list;
+}
+
+// One command runs per process, so the repeatable options of its one parser are process-wide.
+QSet<QString> &repeatableOptions()
+{
+    static QSet<QString> names;
+    return names;
+}
+
+int stdoutError = 0;  // the first errno of a failed write to stdout
+
+void writeStdout(const QByteArray &bytes)
+{
+    if (stdoutError != 0)
+        return;
+    errno = 0;
+    if (std::fwrite(bytes.constData(), 1, size_t(bytes.size()), stdout) != size_t(bytes.size()))
+        stdoutError = errno != 0 ? errno : EIO;
 }
 
 }  // namespace
@@ -36,13 +59,37 @@ void parseOrExit(QCommandLineParser &parser, const QString &command, const QStri
     parser.addOption(help);
     if (!parser.parse(arguments))
         throw UsageError(parser.errorText());
+    QStringList seen;
+    for (const QString &name : parser.optionNames()) {
+        if (seen.contains(name))
+            continue;
+        seen << name;
+        if (!repeatableOptions().contains(name) && parser.values(name).size() > 1)
+            throw UsageError(QStringLiteral("--%1 is given %2 times (%3); it takes one value")
+                                 .arg(name)
+                                 .arg(parser.values(name).size())
+                                 .arg(parser.values(name).join(QStringLiteral(", "))));
+    }
     if (parser.isSet(help)) {
         QString text = parser.helpText();
         // Qt names the binary; show the subcommand as users type it.
         text.replace(QStringLiteral("Usage: ") + arguments.value(0), QStringLiteral("Usage: aubs ") + command);
-        std::fputs(text.toUtf8().constData(), stdout);
+        printText(text);
+        try {
+            finishOutput();
+        } catch (const OutputError &e) {
+            printError(QStringLiteral("aubs %1: %2").arg(command, QString::fromUtf8(e.what())));
+            std::exit(kExitFailure);
+        }
         std::exit(kExitOk);
     }
+}
+
+void addRepeatableOption(QCommandLineParser &parser, const QCommandLineOption &option)
+{
+    parser.addOption(option);
+    for (const QString &name : option.names())
+        repeatableOptions().insert(name);
 }
 
 void addBatchOptions(QCommandLineParser &parser)
@@ -57,12 +104,7 @@ int jobsOption(const QCommandLineParser &parser)
 {
     if (!parser.isSet(QStringLiteral("jobs")))
         return std::max(1, QThread::idealThreadCount());
-    bool ok = false;
-    const int n = parser.value(QStringLiteral("jobs")).toInt(&ok);
-    if (!ok || n < 1)
-        throw UsageError(QStringLiteral("--jobs expects a whole number of at least 1, got '%1'")
-                             .arg(parser.value(QStringLiteral("jobs"))));
-    return n;
+    return int(wholeNumber(parser.value(QStringLiteral("jobs")), QStringLiteral("--jobs"), 1, 1024));
 }
 
 Shard shardOption(const QCommandLineParser &parser)
@@ -77,28 +119,74 @@ Shard shardOption(const QCommandLineParser &parser)
         s.index = parts[0].toInt(&ok1);
         s.count = parts[1].toInt(&ok2);
     }
-    if (!ok1 || !ok2 || s.count < 1 || s.index < 1 || s.index > s.count)
-        throw UsageError(QStringLiteral("--shard expects K/N with 1 <= K <= N, got '%1'").arg(v));
+    if (!ok1 || !ok2 || s.count < 1 || s.index < 1 || s.index > s.count || s.count > 100000)
+        throw UsageError(QStringLiteral("--shard expects K/N with 1 <= K <= N <= 100000, got '%1'").arg(v));
     return s;
 }
 
-double positiveDouble(const QString &text, const QString &option)
+QString Range::text() const
+{
+    return QStringLiteral("%1%2, %3%4")
+        .arg(minOpen ? QLatin1Char('(') : QLatin1Char('['))
+        .arg(QString::number(min, 'g', 12), QString::number(max, 'g', 12))
+        .arg(maxOpen ? QLatin1Char(')') : QLatin1Char(']'));
+}
+
+bool Range::contains(double v) const
+{
+    return (minOpen ? v > min : v >= min) && (maxOpen ? v < max : v <= max);
+}
+
+double number(const QString &text, const QString &option, const Range &range)
 {
     bool ok = false;
-    const double v = text.toDouble(&ok);
-    if (!ok || !(v > 0))
-        throw UsageError(QStringLiteral("%1 expects a positive number, got '%2'").arg(option, text));
+    const double v = text.trimmed().toDouble(&ok);
+    if (!ok || !std::isfinite(v) || !range.contains(v))
+        throw UsageError(QStringLiteral("%1: expected a number in %2, got %3").arg(option, range.text(), text));
     return v;
+}
+
+qint64 wholeNumber(const QString &text, const QString &option, qint64 min, qint64 max)
+{
+    bool ok = false;
+    const qint64 v = text.trimmed().toLongLong(&ok);
+    if (!ok || v < min || v > max)
+        throw UsageError(QStringLiteral("%1: expected a whole number in [%2, %3], got %4").arg(option).arg(min).arg(max).arg(text));
+    return v;
+}
+
+double numberOption(const QCommandLineParser &parser, const QString &name, const Range &range, double fallback)
+{
+    return parser.isSet(name) ? number(parser.value(name), QStringLiteral("--") + name, range) : fallback;
+}
+
+qint64 wholeNumberOption(const QCommandLineParser &parser, const QString &name, qint64 min, qint64 max, qint64 fallback)
+{
+    return parser.isSet(name) ? wholeNumber(parser.value(name), QStringLiteral("--") + name, min, max) : fallback;
+}
+
+void printText(const QString &text)
+{
+    writeStdout(text.toUtf8());
 }
 
 void printJson(const QJsonDocument &doc)
 {
-    std::fputs(doc.toJson(QJsonDocument::Indented).constData(), stdout);
+    writeStdout(doc.toJson(QJsonDocument::Indented));
 }
 
 void printLine(const QString &line)
 {
-    std::fputs((line + QLatin1Char('\n')).toUtf8().constData(), stdout);
+    writeStdout((line + QLatin1Char('\n')).toUtf8());
+}
+
+void finishOutput()
+{
+    errno = 0;
+    if (std::fflush(stdout) != 0 && stdoutError == 0)
+        stdoutError = errno != 0 ? errno : EIO;
+    if (stdoutError != 0)
+        throw OutputError(QStringLiteral("standard output: cannot write: %1").arg(systemErrorText(stdoutError)).toStdString());
 }
 
 void printError(const QString &line)

@@ -41,8 +41,13 @@ struct CommandRegistration {
                         bool needsGui = false);
 };
 
+// Adds an option that may be given more than once (--pred, --set). Every other option that takes
+// a value is single-valued: parseOrExit refuses it given twice instead of letting the last win.
+void addRepeatableOption(QCommandLineParser &parser, const QCommandLineOption &option);
+
 // Parses arguments (program name first) with --help handled: prints help and exits 0.
-// Throws UsageError for unknown options. The description is shown by --help.
+// Throws UsageError for unknown options and for a single-valued option given twice. The
+// description is shown by --help.
 void parseOrExit(QCommandLineParser &parser, const QString &command, const QString &description,
                  const QStringList &arguments);
 
@@ -57,12 +62,40 @@ struct Shard {
 };
 Shard shardOption(const QCommandLineParser &parser);
 
-// A positive double or throws UsageError naming the option.
-double positiveDouble(const QString &text, const QString &option);
+// The one parser of numbers on the command line: finite, inside its range, or a UsageError
+// naming the option and the range ("--rate: expected a number in (0, 1000], got inf").
+struct Range {
+    double min;
+    double max;
+    bool minOpen = false;  // min itself excluded: (min, ...
+    bool maxOpen = false;  // max itself excluded: ..., max)
+    QString text() const;  // "(0, 1000]"
+    bool contains(double v) const;
+};
+// The range of every frame or sample rate an option gives (Hz).
+inline const Range kRateRange{0, 1000, true, false};
+double number(const QString &text, const QString &option, const Range &range);
+// A whole number in [min, max] (no fraction, no exponent overflow).
+qint64 wholeNumber(const QString &text, const QString &option, qint64 min, qint64 max);
+// The option's value parsed with number(), or fallback when it is not given. name without "--".
+double numberOption(const QCommandLineParser &parser, const QString &name, const Range &range, double fallback);
+qint64 wholeNumberOption(const QCommandLineParser &parser, const QString &name, qint64 min, qint64 max, qint64 fallback);
 
+// Thrown when standard output cannot be written (a full disk, a closed pipe or descriptor):
+// main prints "aubs <cmd>: standard output: cannot write: <reason>" and exits 1.
+class OutputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// The one writer of standard output: every write is checked, and finishOutput() (main, after
+// the command) flushes and checks again, so that a failed write never ends in exit 0.
+void printText(const QString &text);  // stdout, as is
 void printJson(const QJsonDocument &doc);
-void printLine(const QString &line);       // stdout
-void printError(const QString &line);      // stderr
+void printLine(const QString &line);  // stdout, with a newline
+void printError(const QString &line); // stderr
+// Flushes stdout; throws OutputError when anything written to it was lost.
+void finishOutput();
 // "\r[done/total] what" on stderr when stderr is a terminal, one line per 5% otherwise.
 void reportProgress(qsizetype done, qsizetype total, const QString &what);
 

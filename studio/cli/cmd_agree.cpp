@@ -102,7 +102,7 @@ int run(const QStringList &args)
     if (!openFace && parser.isSet(QStringLiteral("threshold")))
         throw cli::UsageError(tr("--threshold applies to --openface only"));
     const bool rateSet = parser.isSet(QStringLiteral("rate"));
-    const double rate = rateSet ? cli::positiveDouble(parser.value(QStringLiteral("rate")), QStringLiteral("--rate")) : 0.0;
+    const double rate = cli::numberOption(parser, QStringLiteral("rate"), cli::kRateRange, 0);
     const QString eaf = parser.value(QStringLiteral("eaf"));
     const Tier reference = tierFrom(eaf, parser.value(QStringLiteral("tier")));
     AgreementReport report;
@@ -112,12 +112,8 @@ int run(const QStringList &args)
         read.rateOverrideHz = rate;
         const Track track = readTrack(path, Format::OpenFace, read);
         OpenFaceAgreementOptions options;
-        if (parser.isSet(QStringLiteral("threshold"))) {
-            bool ok = false;
-            options.intensityThreshold = parser.value(QStringLiteral("threshold")).toDouble(&ok);
-            if (!ok)
-                throw cli::UsageError(tr("--threshold needs a number"));
-        }
+        if (parser.isSet(QStringLiteral("threshold")))  // OpenFace's intensities run from 0 to 5
+            options.intensityThreshold = cli::numberOption(parser, QStringLiteral("threshold"), {0, 5}, 0);
         try {
             report = agreeWithOpenFace(reference, track, options);
         } catch (const std::invalid_argument &e) {
@@ -127,7 +123,11 @@ int run(const QStringList &args)
     } else {
         const QString eaf2 = parser.isSet(QStringLiteral("eaf2")) ? parser.value(QStringLiteral("eaf2")) : eaf;
         const Tier other = tierFrom(eaf2, parser.value(QStringLiteral("tier2")));
-        report = agreeBetweenCoders(reference, other, rateSet ? rate : 30.0);
+        try {
+            report = agreeBetweenCoders(reference, other, rateSet ? rate : 30.0);
+        } catch (const std::invalid_argument &e) {
+            throw FileError(eaf2, QString::fromUtf8(e.what()));
+        }
     }
     if (parser.isSet(QStringLiteral("json")))
         cli::printJson(QJsonDocument(report.toJson()));

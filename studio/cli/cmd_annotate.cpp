@@ -7,6 +7,7 @@
 #include "core/annotation/eaf.h"
 #include "core/annotation/facs.h"
 #include "core/annotation/tab_export.h"
+#include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
 #include "core/io/format.h"
 
@@ -14,7 +15,6 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonObject>
-#include <QSaveFile>
 #include <QUrl>
 
 namespace {
@@ -31,17 +31,6 @@ void printNotes(const QString &path, const QStringList &notes)
 {
     for (const QString &n : notes)
         cli::printError(QStringLiteral("%1: %2").arg(path, n));
-}
-
-double numberOption(const QCommandLineParser &parser, const QString &name, double fallback)
-{
-    if (!parser.isSet(name))
-        return fallback;
-    bool ok = false;
-    const double v = parser.value(name).toDouble(&ok);
-    if (!ok || v < 0)
-        throw cli::UsageError(tr("--%1 needs a number >= 0").arg(name));
-    return v;
 }
 
 // Adds a tier, reporting a track that lacks what the tier needs as bad input in that file.
@@ -65,13 +54,16 @@ int runAuto(const QCommandLineParser &parser)
         throw cli::UsageError(tr("--prediction and --ground-truth go together"));
     if (!prediction && !parser.isSet(QStringLiteral("openface")) && !parser.isSet(QStringLiteral("tracking")))
         throw cli::UsageError(tr("give --openface, --tracking, or --prediction with --ground-truth"));
+    refuseOutputOntoInputs(out, {parser.value(QStringLiteral("openface")), parser.value(QStringLiteral("tracking")),
+                                 parser.value(QStringLiteral("prediction")), parser.value(QStringLiteral("ground-truth")),
+                                 parser.value(QStringLiteral("media"))});
     AnnotationSet set;
     set.eaf.author = QStringLiteral("aubs annotate auto");
     if (parser.isSet(QStringLiteral("openface"))) {
         const QString path = parser.value(QStringLiteral("openface"));
         const Track track = readTrack(path, Format::OpenFace);
         set.vocabularies.append(facs::vocabulary());
-        const double minDuration = numberOption(parser, QStringLiteral("min-duration"), 0.1);
+        const double minDuration = cli::numberOption(parser, QStringLiteral("min-duration"), {0, 3600}, 0.1);
         addTier(set, path, [&] { return openFacePresenceTier(track, minDuration); });
         addTier(set, path, [&] { return trackingLostTier(track, tr("OpenFace tracking lost")); });
     }
@@ -84,7 +76,7 @@ int runAuto(const QCommandLineParser &parser)
         const QString predPath = parser.value(QStringLiteral("prediction"));
         const Track pred = readTrack(predPath);
         const Track truth = readTrack(parser.value(QStringLiteral("ground-truth")));
-        const double threshold = numberOption(parser, QStringLiteral("threshold"), 0.1);
+        const double threshold = cli::numberOption(parser, QStringLiteral("threshold"), {0, 1000}, 0.1);
         addTier(set, predPath, [&] { return predictionErrorTier(pred, truth, threshold); });
     }
     if (parser.isSet(QStringLiteral("media"))) {
@@ -111,14 +103,13 @@ int runExport(const QCommandLineParser &parser)
     const QString out = parser.value(QStringLiteral("out"));
     if (eaf.isEmpty() || out.isEmpty())
         throw cli::UsageError(tr("export needs --eaf FILE and --out FILE (.tsv, .txt or .csv)"));
+    refuseOutputOntoInputs(out, {eaf});
     QStringList notes;
     const AnnotationSet set = readEaf(eaf, &notes);
     printNotes(eaf, notes);
     TabExportOptions options;
     options.separator = out.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive) ? QLatin1Char(',') : QLatin1Char('\t');
-    options.frameRate = parser.isSet(QStringLiteral("rate"))
-                            ? cli::positiveDouble(parser.value(QStringLiteral("rate")), QStringLiteral("--rate"))
-                            : 30.0;
+    options.frameRate = cli::numberOption(parser, QStringLiteral("rate"), cli::kRateRange, 30.0);
     if (parser.isSet(QStringLiteral("tiers")))
         options.tiers = parser.value(QStringLiteral("tiers")).split(QLatin1Char(','), Qt::SkipEmptyParts);
     QByteArray bytes;
@@ -127,9 +118,7 @@ int runExport(const QCommandLineParser &parser)
     } catch (const std::invalid_argument &e) {
         throw FileError(eaf, QString::fromUtf8(e.what()));
     }
-    QSaveFile file(out);
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
-        throw FileError(out, tr("cannot write: %1").arg(file.errorString()));
+    writeFileAtomically(out, bytes);
     cli::printLine(tr("wrote %1").arg(out));
     return cli::kExitOk;
 }

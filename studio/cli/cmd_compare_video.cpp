@@ -2,22 +2,14 @@
 
 #include "cli_support.h"
 
-#include "core/io/file_error.h"
+#include "core/io/atomic_write.h"
 #include "core/metrics/video_comparison_io.h"
 
-#include <QFile>
 #include <QJsonDocument>
 #include <cmath>
 
 namespace aubs::cli {
 namespace {
-
-void writeFile(const QString &path, const QByteArray &data)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(data) != data.size())
-        throw FileError(path, QStringLiteral("cannot write: %1").arg(f.errorString()));
-}
 
 int run(const QStringList &args)
 {
@@ -47,16 +39,17 @@ int run(const QStringList &args)
         o.window = metrics::SsimWindow::Gaussian11;
     else if (window != QLatin1String("uniform7"))
         throw UsageError(QStringLiteral("--ssim-window expects uniform7 or gaussian11, got '%1'").arg(window));
-    bool ok = false;
-    o.maxFrames = parser.value(QStringLiteral("max-frames")).toInt(&ok);
-    if (!ok || o.maxFrames < 0)
-        throw UsageError(QStringLiteral("--max-frames expects a whole number >= 0"));
+    o.maxFrames = int(wholeNumberOption(parser, QStringLiteral("max-frames"), 0, 100000000, 0));
     o.differenceVideoPath = parser.value(QStringLiteral("diff-video"));
+    const QString out = parser.value(QStringLiteral("out"));
+    refuseOutputOntoInputs(out, pos);
+    refuseOutputOntoInputs(o.differenceVideoPath, pos);
+    if (!out.isEmpty() && !o.differenceVideoPath.isEmpty())
+        refuseOutputOntoInputs(out, {o.differenceVideoPath});
     o.progress = [](int done, int total) { reportProgress(done, total, QStringLiteral("frames")); };
     const metrics::VideoComparison c = metrics::compareVideos(pos[0], pos[1], o);
-    if (parser.isSet(QStringLiteral("out"))) {
-        const QString out = parser.value(QStringLiteral("out"));
-        writeFile(out, out.endsWith(QLatin1String(".json"), Qt::CaseInsensitive) ? QJsonDocument(metrics::toJson(c)).toJson()
+    if (!out.isEmpty()) {
+        writeFileAtomically(out, out.endsWith(QLatin1String(".json"), Qt::CaseInsensitive) ? QJsonDocument(metrics::toJson(c)).toJson()
                                                                                  : metrics::toCsv(c).toUtf8());
     }
     if (parser.isSet(QStringLiteral("json")))

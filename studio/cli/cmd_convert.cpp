@@ -3,6 +3,7 @@
 
 #include "cli_support.h"
 
+#include "core/io/atomic_write.h"
 #include "core/io/blendshape_writer.h"
 #include "core/io/format.h"
 
@@ -36,9 +37,9 @@ int run(const QStringList &args)
     const QString layout = parser.value(QStringLiteral("format"));
     if (layout != QLatin1String("livelinkface") && layout != QLatin1String("plain"))
         throw cli::UsageError(tr("--format is livelinkface or plain, got '%1'").arg(layout));
+    refuseOutputOntoInputs(pos[1], {pos[0]});
     ReadOptions options;
-    if (parser.isSet(QStringLiteral("rate")))
-        options.rateOverrideHz = cli::positiveDouble(parser.value(QStringLiteral("rate")), QStringLiteral("--rate"));
+    options.rateOverrideHz = cli::numberOption(parser, QStringLiteral("rate"), cli::kRateRange, 0);
     Format in = Format::Unknown;
     if (parser.isSet(QStringLiteral("input-format"))) {
         const auto f = formatFromId(parser.value(QStringLiteral("input-format")));

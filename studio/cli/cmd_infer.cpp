@@ -4,6 +4,7 @@
 #include "cli_support.h"
 
 #include "core/infer/batch_prediction.h"
+#include "core/io/atomic_write.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -18,16 +19,24 @@ QString tr(const char *text)
     return QCoreApplication::translate("aubs::cli::infer", text);
 }
 
+// The jobs, each output checked against every input before anything is read: a prediction may
+// go into the input folder, but never replace a file there.
 std::vector<infer::BatchJob> plan(const QString &openface, const QString &out, const cli::Shard &shard)
 {
     const QFileInfo in(openface);
-    if (in.isFile())
-        return {{openface, QFileInfo(out).isDir() ? QDir(out).filePath(infer::predictionFileName(openface)) : out}};
+    if (in.isFile()) {
+        const QString output = QFileInfo(out).isDir() ? QDir(out).filePath(infer::predictionFileName(openface)) : out;
+        refuseOutputOntoInputs(output, {openface});
+        return {{openface, output}};
+    }
     if (!in.isDir())
         throw cli::UsageError(tr("--openface %1 is neither a file nor a folder").arg(openface));
+    const std::vector<infer::BatchJob> jobs = infer::planFolder(openface, out, [&](qsizetype i) { return shard.contains(i); });
+    for (const infer::BatchJob &job : jobs)
+        refuseOutputOntoInputs(job.output, {openface});
     if (!QDir().mkpath(out))
         throw cli::UsageError(tr("--out %1: cannot create the folder").arg(out));
-    return infer::planFolder(openface, out, [&](qsizetype i) { return shard.contains(i); });
+    return jobs;
 }
 
 int run(const QStringList &args)
@@ -55,10 +64,10 @@ int run(const QStringList &args)
             throw cli::UsageError(tr("--%1 is required").arg(QLatin1String(required)));
 
     const infer::PredictOptions options{parser.isSet(QStringLiteral("raw")), cli::jobsOption(parser)};
-    const infer::Model model =
-        infer::loadModel(parser.value(QStringLiteral("model")), parser.value(QStringLiteral("architecture")));
     const auto jobs = plan(parser.value(QStringLiteral("openface")), parser.value(QStringLiteral("out")),
                            cli::shardOption(parser));
+    const infer::Model model =
+        infer::loadModel(parser.value(QStringLiteral("model")), parser.value(QStringLiteral("architecture")));
     cli::printError(tr("model: %1").arg(model.info.provenance()));
 
     const infer::BatchResult r = infer::runBatch(model, jobs, options, [](qsizetype done, qsizetype total, const QString &file) {

@@ -9,6 +9,7 @@
 #include "core/io/video_probe.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonObject>
 
@@ -57,6 +58,7 @@ QJsonObject inspectTrack(const QString &path, Format format, const ReadOptions &
 QJsonObject inspectVideo(const QString &path)
 {
     const VideoInfo v = probeVideo(path);
+    checkVideoComplete(v);
     return {{QStringLiteral("path"), path},
             {QStringLiteral("format"), formatId(Format::Video)},
             {QStringLiteral("channels"), 0},
@@ -168,8 +170,7 @@ int run(const QStringList &args)
     if (files.isEmpty())
         throw cli::UsageError(tr("no FILE given (see --help)"));
     ReadOptions options;
-    if (parser.isSet(QStringLiteral("rate")))
-        options.rateOverrideHz = cli::positiveDouble(parser.value(QStringLiteral("rate")), QStringLiteral("--rate"));
+    options.rateOverrideHz = cli::numberOption(parser, QStringLiteral("rate"), cli::kRateRange, 0);
     std::optional<Format> forced;
     if (parser.isSet(QStringLiteral("format"))) {
         forced = formatFromId(parser.value(QStringLiteral("format")));
@@ -181,7 +182,9 @@ int run(const QStringList &args)
     bool failed = false;
     for (const QString &path : files) {
         try {
-            const Format f = forced ? *forced : detectFormat(path);
+            // A pipe can be read once: readTrack detects its format from the bytes it reads.
+            const bool pipe = QFileInfo(path).exists() && !QFileInfo(path).isFile() && !QFileInfo(path).isDir();
+            const Format f = forced ? *forced : pipe ? Format::Unknown : detectFormat(path);
             QJsonObject o;
             if (f == Format::Video)
                 o = inspectVideo(path);

@@ -5,6 +5,7 @@
 
 #include "core/align/lag_table.h"
 #include "core/align/paper_correction.h"
+#include "core/io/atomic_write.h"
 #include "core/io/format.h"
 #include "core/model/name_normaliser.h"
 
@@ -50,16 +51,9 @@ LagOptions lagOptions(const QCommandLineParser &parser)
         throw cli::UsageError(tr("unknown --method '%1' (one of: %2)").arg(method, presetNames().join(QStringLiteral(", "))));
     if (parser.isSet(QStringLiteral("channels")))
         o->pairs = parseChannels(parser.value(QStringLiteral("channels")));
-    if (parser.isSet(QStringLiteral("max-lag-s")))
-        o->maxLagSeconds = cli::positiveDouble(parser.value(QStringLiteral("max-lag-s")), QStringLiteral("--max-lag-s"));
-    if (parser.isSet(QStringLiteral("resample-hz")))
-        o->resampleRateHz = cli::positiveDouble(parser.value(QStringLiteral("resample-hz")), QStringLiteral("--resample-hz"));
-    if (parser.isSet(QStringLiteral("min-overlap"))) {
-        const double f = cli::positiveDouble(parser.value(QStringLiteral("min-overlap")), QStringLiteral("--min-overlap"));
-        if (f > 1)
-            throw cli::UsageError(tr("--min-overlap is a fraction of the shorter track, at most 1"));
-        o->minOverlap = f;
-    }
+    o->maxLagSeconds = cli::numberOption(parser, QStringLiteral("max-lag-s"), {0, 3600, true}, o->maxLagSeconds);
+    o->resampleRateHz = cli::numberOption(parser, QStringLiteral("resample-hz"), cli::kRateRange, o->resampleRateHz);
+    o->minOverlap = cli::numberOption(parser, QStringLiteral("min-overlap"), {0, 1, true}, o->minOverlap);
     if (parser.isSet(QStringLiteral("subframe")))
         o->subSample = true;
     return *o;
@@ -84,15 +78,22 @@ QJsonValue finite(double v)
 int runSingle(const QCommandLineParser &parser, const LagOptions &options)
 {
     const QString ofPath = parser.value(QStringLiteral("openface")), arPath = parser.value(QStringLiteral("arkit"));
+    if (parser.isSet(QStringLiteral("out")))
+        throw cli::UsageError(tr("--out writes the batch lag table; one pair prints its lag (--json for JSON)"));
+    QString alignedName;
+    if (parser.isSet(QStringLiteral("export-aligned"))) {
+        const auto key = KeyPattern::paper().match(ofPath);
+        alignedName = key ? pairingKey(*key) : QFileInfo(ofPath).completeBaseName();
+        const QString dir = parser.value(QStringLiteral("export-aligned"));
+        for (const QString &output : paperPairFiles(dir, alignedName))
+            refuseOutputOntoInputs(output, {ofPath, arPath});
+    }
     const Track openFace = readTrack(ofPath);
     const Track arkit = readTrack(arPath);
     const LagEstimate e = estimateLag(openFace, arkit, options);
     const bool outlier = std::abs(openFace.sampleCount() - arkit.sampleCount()) > kOutlierFrameDifference;
-    if (parser.isSet(QStringLiteral("export-aligned"))) {
-        const auto key = KeyPattern::paper().match(ofPath);
-        const QString name = key ? pairingKey(*key) : QFileInfo(ofPath).completeBaseName();
-        writePaperPair(parser.value(QStringLiteral("export-aligned")), name, paperCorrection(openFace, arkit, e.maxLag));
-    }
+    if (parser.isSet(QStringLiteral("export-aligned")))
+        writePaperPair(parser.value(QStringLiteral("export-aligned")), alignedName, paperCorrection(openFace, arkit, e.maxLag));
     if (parser.isSet(QStringLiteral("json"))) {
         QJsonArray channels;
         for (const ChannelPair &p : options.pairs)
@@ -138,6 +139,10 @@ int runBatch(const QCommandLineParser &parser, const LagOptions &options)
 {
     if (!parser.isSet(QStringLiteral("out")))
         throw cli::UsageError(tr("--openface-dir and --arkit-dir need --out FILE for the lag table"));
+    const QStringList inputDirs{parser.value(QStringLiteral("openface-dir")), parser.value(QStringLiteral("arkit-dir"))};
+    refuseOutputOntoInputs(parser.value(QStringLiteral("out")), inputDirs);
+    if (parser.isSet(QStringLiteral("export-aligned")))
+        refuseOutputFolderOntoInputs(parser.value(QStringLiteral("export-aligned")), inputDirs);
     const KeyPattern ofPattern = patternOption(parser, QStringLiteral("key-pattern"), KeyPattern::paper());
     const KeyPattern arPattern = patternOption(parser, QStringLiteral("arkit-key-pattern"),
                                                parser.isSet(QStringLiteral("key-pattern")) ? ofPattern : paperArkitKeyPattern());

@@ -2,13 +2,47 @@
 
 #include "cli_support.h"
 
+#include "core/io/atomic_write.h"
+#include "core/io/file_error.h"
+#include "core/metrics/aggregate.h"
 #include "core/metrics/metrics_result.h"
 
 #include <QJsonDocument>
-#include <cstdio>
+#include <QMap>
 
 namespace aubs::cli {
 namespace {
+
+// JSON shard outputs name their shard (K of N): every one of 1..N must be given, once. The
+// shard numbers are then dropped, so that the shards' settings compare equal.
+void checkShardsComplete(std::vector<metrics::MetricsResult> &parts, const QStringList &files)
+{
+    int count = 0;
+    QMap<int, QString> given;
+    for (size_t i = 0; i < parts.size(); ++i) {
+        const QJsonObject shard = parts[i].settings.value(QStringLiteral("shard")).toObject();
+        parts[i].settings.remove(QStringLiteral("shard"));
+        if (shard.isEmpty())
+            continue;
+        const int k = shard.value(QStringLiteral("index")).toInt(), n = shard.value(QStringLiteral("count")).toInt();
+        if (n < 1 || k < 1 || k > n)
+            throw FileError(files[int(i)], QStringLiteral("settings.shard: expected index K and count N with 1 <= K <= N"));
+        if (count != 0 && n != count)
+            throw FileError(files[int(i)], QStringLiteral("is shard %1 of %2, but %3 is of %4").arg(k).arg(n).arg(given.first()).arg(count));
+        if (given.contains(k))
+            throw FileError(files[int(i)], QStringLiteral("is shard %1/%2, as is %3").arg(k).arg(n).arg(given.value(k)));
+        count = n;
+        given.insert(k, files[int(i)]);
+    }
+    QStringList missing;
+    for (int k = 1; k <= count; ++k)
+        if (!given.contains(k))
+            missing << QStringLiteral("%1/%2").arg(k).arg(count);
+    if (!missing.isEmpty())
+        throw UsageError(QStringLiteral("shard %1 missing: give the output of every `aubs metrics --shard K/%2` run")
+                             .arg(missing.join(QStringLiteral(", ")))
+                             .arg(count));
+}
 
 int run(const QStringList &args)
 {
@@ -28,9 +62,11 @@ int run(const QStringList &args)
     const QStringList files = parser.positionalArguments();
     if (files.isEmpty())
         throw UsageError(QStringLiteral("give the shard outputs to merge"));
+    refuseOutputOntoInputs(parser.value(QStringLiteral("out")), files);
     std::vector<metrics::MetricsResult> parts;
     for (const QString &f : files)
         parts.push_back(metrics::readResultFile(f));
+    checkShardsComplete(parts, files);
     // CSV carries no settings: adopt the JSON inputs' settings so mixed inputs compare equal.
     QJsonObject settings;
     for (const auto &p : parts)
@@ -40,14 +76,18 @@ int run(const QStringList &args)
         if (p.settings.isEmpty())
             p.settings = settings;
     const metrics::MetricsResult merged = metrics::mergeResults(parts, files);
-    const auto summaries = metrics::summariseBySet(merged.recordings, metrics::bootstrapFromSettings(merged.settings));
+    const metrics::BootstrapOptions bootstrap = metrics::bootstrapFromSettings(merged.settings);
+    if (bootstrap.resamples < 0 || bootstrap.resamples > metrics::kMaxBootstrapResamples || !(bootstrap.level > 0 && bootstrap.level < 1))
+        throw FileError(files.first(), QStringLiteral("settings.bootstrap: expected resamples in [0, %1] and a level in (0, 1)")
+                                           .arg(metrics::kMaxBootstrapResamples));
+    const auto summaries = metrics::summariseBySet(merged.recordings, bootstrap);
     const bool shapes = parser.isSet(QStringLiteral("per-shape"));
     if (parser.isSet(QStringLiteral("out")))
         metrics::writeResultFile(parser.value(QStringLiteral("out")), merged, summaries, shapes);
     if (parser.isSet(QStringLiteral("json")))
         printJson(QJsonDocument(metrics::toJson(merged, summaries, shapes)));
     else
-        std::fputs(metrics::formatTable(merged, summaries).toUtf8().constData(), stdout);
+        printText(metrics::formatTable(merged, summaries));
     return kExitOk;
 }
 

@@ -4,7 +4,6 @@
 #include "metrics_options.h"
 
 #include <QJsonDocument>
-#include <cstdio>
 
 namespace aubs::cli {
 namespace {
@@ -36,7 +35,7 @@ int run(const QStringList &args)
     if (parser.isSet(QStringLiteral("json")))
         printJson(QJsonDocument(metrics::toJson(out.result, out.summaries, shapes)));
     else
-        std::fputs(metrics::formatTable(out.result, out.summaries).toUtf8().constData(), stdout);
+        printText(metrics::formatTable(out.result, out.summaries));
     return out.result.failures.empty() ? kExitOk : kExitBadInput;
 }
 

@@ -10,10 +10,12 @@
 #include "core/io/file_error.h"
 #include "core/io/format.h"
 #include "core/render/offscreen_renderer.h"
-#include "core/render/video_output.h"
+#include "core/io/atomic_write.h"
+#include "core/io/video_output.h"
 
 #include <QDir>
 #include <QFileInfo>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -53,15 +55,33 @@ std::vector<std::pair<QString, float>> parseSets(const QStringList &sets)
     std::vector<std::pair<QString, float>> out;
     for (const QString &s : sets) {
         const qsizetype eq = s.indexOf(QLatin1Char('='));
-        bool ok = false;
-        const float v = eq > 0 ? s.mid(eq + 1).toFloat(&ok) : 0.f;
         FacePose probe;
-        if (eq <= 0 || !ok || !avatar::setChannel(probe, s.left(eq), v))
+        if (eq <= 0 || !avatar::setChannel(probe, s.left(eq), 0.f))
             throw UsageError(QStringLiteral("--set expects NAME=VALUE with an ARKit blend shape or rotation name "
                                             "(jawOpen=1, HeadYaw=0.3), got '%1'").arg(s));
-        out.emplace_back(s.left(eq), v);
+        // Weights run 0 to 1 and rotations are radians; beyond +-10 nothing is a face any more.
+        const double v = number(s.mid(eq + 1), QStringLiteral("--set ") + s.left(eq), {-10, 10});
+        out.emplace_back(s.left(eq), float(v));
     }
     return out;
+}
+
+// A track that drives an avatar: blend shapes, not action units or anything else.
+Track blendShapeTrack(const QString &path, const QString &option)
+{
+    Track t = readTrack(path);
+    if (t.kind() != TrackKind::BlendShapes)
+        throw FileError(path, QStringLiteral("%1 needs blend-shape weights; this is a %2 track without blend shapes")
+                                  .arg(option, t.source().format));
+    return t;
+}
+
+void writePng(const QString &path, const cv::Mat &image)
+{
+    std::vector<uchar> bytes;
+    if (!cv::imencode(".png", image, bytes))
+        throw FileError(path, QStringLiteral("cannot encode the PNG"));
+    writeFileAtomically(path, QByteArray(reinterpret_cast<const char *>(bytes.data()), qsizetype(bytes.size())));
 }
 
 // Sample indices to render from --time or --frames (A:B, B excluded).
@@ -72,10 +92,7 @@ std::vector<int> samplesToRender(const QCommandLineParser &parser, const Track *
     if (track->isEmpty())
         throw FileError(track->source().path, QStringLiteral("the track has no samples"));
     if (parser.isSet(QStringLiteral("time"))) {
-        bool ok = false;
-        const double t = parser.value(QStringLiteral("time")).toDouble(&ok);
-        if (!ok)
-            throw UsageError(QStringLiteral("--time expects seconds, got '%1'").arg(parser.value(QStringLiteral("time"))));
+        const double t = numberOption(parser, QStringLiteral("time"), {0, track->duration()}, 0);
         return {track->sampleAtOrBefore(track->startTime() + t)};
     }
     int a = 0, b = track->sampleCount();
@@ -107,8 +124,8 @@ int run(const QStringList &args)
     parser.addOption({QStringLiteral("weights"), QStringLiteral("Blend-shape track that drives the (first) avatar: Live Link Face CSV, plain CSV ..."), QStringLiteral("TRACK")});
     parser.addOption({QStringLiteral("time"), QStringLiteral("Render the sample at or before SECONDS after the track's start."), QStringLiteral("SECONDS")});
     parser.addOption({QStringLiteral("frames"), QStringLiteral("Render samples A to B-1 (0-based; either side may be empty)."), QStringLiteral("A:B")});
-    parser.addOption({QStringLiteral("set"), QStringLiteral("Set a blend shape or rotation on every view (repeatable): jawOpen=1."), QStringLiteral("NAME=VALUE")});
-    parser.addOption({QStringLiteral("side-by-side"), QStringLiteral("A prediction track drawn beside the --weights avatar, same camera (repeatable)."), QStringLiteral("TRACK")});
+    addRepeatableOption(parser, {QStringLiteral("set"), QStringLiteral("Set a blend shape or rotation on every view (repeatable): jawOpen=1."), QStringLiteral("NAME=VALUE")});
+    addRepeatableOption(parser, {QStringLiteral("side-by-side"), QStringLiteral("A prediction track drawn beside the --weights avatar, same camera (repeatable)."), QStringLiteral("TRACK")});
     parser.addOption({QStringLiteral("overlay"), QStringLiteral("Draw each --side-by-side track alone, coloured by its per-vertex displacement from --weights.")});
     parser.addOption({QStringLiteral("max-error"), QStringLiteral("With --overlay: displacement in millimetres shown as full red (default: each frame's largest)."), QStringLiteral("MM")});
     parser.addOption({QStringLiteral("camera"), QStringLiteral("front, three-quarter or profile."), QStringLiteral("PRESET"), QStringLiteral("front")});
@@ -144,6 +161,12 @@ int run(const QStringList &args)
         throw UsageError(QStringLiteral("give --weights TRACK or at least one --set NAME=VALUE"));
     if (parser.isSet(QStringLiteral("time")) && parser.isSet(QStringLiteral("frames")))
         throw UsageError(QStringLiteral("give either --time or --frames"));
+    const double maxErrorMm = numberOption(parser, QStringLiteral("max-error"), {0, 1000, true}, 0);
+    const double fpsOption = numberOption(parser, QStringLiteral("fps"), {0, 240, true}, 0);
+    const QStringList inputs = QStringList{parser.value(QStringLiteral("avatar")), parser.value(QStringLiteral("weights")),
+                                           parser.value(QStringLiteral("video"))} + predictionPaths;
+    if (kind != OutKind::Folder)
+        refuseOutputOntoInputs(out, inputs);
 
     QString avatarPath = parser.value(QStringLiteral("avatar"));
     if (avatarPath.isEmpty()) {
@@ -156,11 +179,11 @@ int run(const QStringList &args)
     std::vector<Track> tracks;  // ground truth first, then the predictions
     QStringList labels;
     if (parser.isSet(QStringLiteral("weights"))) {
-        tracks.push_back(readTrack(parser.value(QStringLiteral("weights"))));
+        tracks.push_back(blendShapeTrack(parser.value(QStringLiteral("weights")), QStringLiteral("--weights")));
         labels << (predictionPaths.isEmpty() ? QString() : QStringLiteral("Ground truth"));
     }
     for (const QString &p : predictionPaths) {
-        tracks.push_back(readTrack(p));
+        tracks.push_back(blendShapeTrack(p, QStringLiteral("--side-by-side")));
         labels << QFileInfo(p).completeBaseName();
     }
     const std::vector<int> samples = samplesToRender(parser, tracks.empty() ? nullptr : &tracks.front());
@@ -183,18 +206,17 @@ int run(const QStringList &args)
         labels.removeFirst();
         for (QString &l : labels)
             l = QStringLiteral("%1: error vs ground truth").arg(l);
-        if (parser.isSet(QStringLiteral("max-error")))
-            renderer.setMaxError(float(positiveDouble(parser.value(QStringLiteral("max-error")), QStringLiteral("--max-error")) / 1000.0));
+        if (maxErrorMm > 0)
+            renderer.setMaxError(float(maxErrorMm / 1000.0));
     }
     renderer.setLabels(labels);
 
-    cv::VideoWriter writer;
-    QString codec;
-    double fps = tracks.empty() ? 30.0 : tracks.front().nominalRate();
-    if (parser.isSet(QStringLiteral("fps")))
-        fps = positiveDouble(parser.value(QStringLiteral("fps")), QStringLiteral("--fps"));
-    if (!(fps > 0))
+    double fps = fpsOption > 0 ? fpsOption : tracks.empty() ? 30.0 : tracks.front().nominalRate();
+    if (!(fps > 0) || fps > 240)
         fps = 30.0;
+    std::optional<VideoOutput> videoOut;
+    if (kind == OutKind::Video)
+        videoOut.emplace(out, fps);
     if (kind == OutKind::Folder && !QDir().mkpath(out))
         throw FileError(out, QStringLiteral("cannot create the output folder"));
 
@@ -212,29 +234,31 @@ int run(const QStringList &args)
         if (video.isOpened()) {
             video.set(cv::CAP_PROP_POS_MSEC, (t - tracks.front().startTime()) * 1000.0);
             cv::Mat frame;
-            video.read(frame);
+            if (!video.read(frame) || frame.empty())
+                throw FileError(parser.value(QStringLiteral("video")),
+                                QStringLiteral("no frame at %1 s (the video is shorter than the track, or damaged)")
+                                    .arg(t - tracks.front().startTime()));
             image = render::renderFigureOne(renderer, frame, poses[0], poses[1]);
         } else {
             image = renderer.render(poses);
         }
         if (kind == OutKind::Png) {
-            if (!cv::imwrite(QFile::encodeName(out).toStdString(), image))
-                throw FileError(out, QStringLiteral("cannot write the PNG"));
+            writePng(out, image);
         } else if (kind == OutKind::Folder) {
             const QString file = QDir(out).filePath(QStringLiteral("frame_%1.png").arg(samples[i], 6, 10, QLatin1Char('0')));
-            if (!cv::imwrite(QFile::encodeName(file).toStdString(), image))
-                throw FileError(file, QStringLiteral("cannot write the PNG"));
+            refuseOutputOntoInputs(file, inputs);
+            writePng(file, image);
         } else {
-            if (!writer.isOpened())
-                writer = render::openVideoWriter(out, fps, image.size(), &codec);
-            writer.write(image);
+            videoOut->write(image);
         }
         if (samples.size() > 1)
             reportProgress(qsizetype(i + 1), qsizetype(samples.size()), QStringLiteral("frames"));
     }
+    if (videoOut)
+        videoOut->finish();  // throws unless every frame is in the file
     printLine(QStringLiteral("%1: %2 frame(s), %3 view(s) of %4x%5%6")
-                  .arg(out).arg(samples.size()).arg(views).arg(width).arg(height)
-                  .arg(codec.isEmpty() ? QString() : QStringLiteral(", codec %1 at %2 fps").arg(codec).arg(fps)));
+                  .arg(out).arg(videoOut ? videoOut->frames() : int(samples.size())).arg(views).arg(width).arg(height)
+                  .arg(videoOut ? QStringLiteral(", codec %1 at %2 fps").arg(videoOut->codec()).arg(fps) : QString()));
     return kExitOk;
 }
 

@@ -6,8 +6,10 @@
 #include "report_pdf.h"
 #endif
 
+#include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
 #include "core/metrics/video_comparison_io.h"
+#include "core/model/name_normaliser.h"
 #include "core/report/metrics_report.h"
 
 #include <QCoreApplication>
@@ -50,9 +52,9 @@ int run(const QStringList &args)
     parser.addOption({QStringLiteral("shapes"), QStringLiteral("Blend shapes to plot, comma-separated (default: the four that move most)."),
                       QStringLiteral("LIST")});
     parser.addOption({QStringLiteral("lag"), QStringLiteral("Lag table of `aubs lag --out` to summarise."), QStringLiteral("lag.csv")});
-    parser.addOption({QStringLiteral("video"), QStringLiteral("Compare two videos (give twice: reference, then compared)."),
-                      QStringLiteral("FILE")});
-    parser.addOption({QStringLiteral("agreement"),
+    addRepeatableOption(parser, {QStringLiteral("video"), QStringLiteral("Compare two videos (give twice: reference, then compared)."),
+                                 QStringLiteral("FILE")});
+    addRepeatableOption(parser, {QStringLiteral("agreement"),
                       QStringLiteral("Include a coding agreement written by `aubs agree --json > FILE.json` (repeatable)."),
                       QStringLiteral("FILE.json")});
     parser.addOption({QStringLiteral("video-comparison"), QStringLiteral("Include a comparison written by `aubs compare-video --out FILE.json`."),
@@ -69,13 +71,34 @@ int run(const QStringList &args)
     if (!parser.isSet(QStringLiteral("out")))
         throw UsageError(QStringLiteral("--out FILE.html is required"));
     const QString out = parser.value(QStringLiteral("out"));
+    const QFileInfo info(out);
+    const QString base = info.dir().filePath(info.completeBaseName());
+    {  // every output (HTML, PDF, data folder) apart from every input, before anything is read
+        QStringList inputs = metricsInputs(parser) + parser.values(QStringLiteral("video")) + parser.values(QStringLiteral("agreement"));
+        inputs << parser.value(QStringLiteral("lag")) << parser.value(QStringLiteral("video-comparison"));
+        for (const QString &output : {out, base + QStringLiteral(".pdf")})
+            refuseOutputOntoInputs(output, inputs);
+        refuseOutputFolderOntoInputs(base + QStringLiteral("-data"), inputs);
+    }
     const metrics::MetricsRequest request = metricsRequest(parser);
     report::ReportOptions options;
     if (parser.isSet(QStringLiteral("title")))
         options.title = parser.value(QStringLiteral("title"));
     options.recordingKey = parser.value(QStringLiteral("recording"));
-    if (parser.isSet(QStringLiteral("shapes")))
+    if (parser.isSet(QStringLiteral("shapes"))) {
         options.shapes = parser.value(QStringLiteral("shapes")).split(QLatin1Char(','), Qt::SkipEmptyParts);
+        QStringList unknown;
+        for (QString &s : options.shapes) {
+            const auto canonical = names::blendShape(s.trimmed());
+            if (!canonical)
+                unknown << s;
+            else
+                s = *canonical;
+        }
+        if (!unknown.isEmpty() || options.shapes.isEmpty())
+            throw UsageError(QStringLiteral("--shapes: %1 is not an ARKit blend shape (e.g. jawOpen,eyeBlinkLeft)")
+                                 .arg(unknown.isEmpty() ? parser.value(QStringLiteral("shapes")) : unknown.join(QStringLiteral(", "))));
+    }
     if (parser.isSet(QStringLiteral("lag"))) {
         options.lagSource = parser.value(QStringLiteral("lag"));
         options.lag = report::readLagTable(options.lagSource);
@@ -97,12 +120,7 @@ int run(const QStringList &args)
     const metrics::MetricsRun run = runMetricsFromOptions(parser, request);
     reportProblems(run.result);
     const report::ReportContent content = report::buildMetricsReport(request, run, options);
-    QFile html(out);
-    const QByteArray bytes = report::toHtml(content.document).toUtf8();
-    if (!html.open(QIODevice::WriteOnly | QIODevice::Truncate) || html.write(bytes) != bytes.size())
-        throw FileError(out, QStringLiteral("cannot write: %1").arg(html.errorString()));
-    const QFileInfo info(out);
-    const QString base = info.dir().filePath(info.completeBaseName());
+    writeFileAtomically(out, report::toHtml(content.document).toUtf8());
     report::writeReportData(base + QStringLiteral("-data"), run, options, content.provenance);
     QString written = out + QStringLiteral(", ") + base + QStringLiteral("-data/");
     if (!parser.isSet(QStringLiteral("no-pdf"))) {

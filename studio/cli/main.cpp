@@ -9,14 +9,18 @@
 #endif
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fcntl.h>
 #include <memory>
+#include <opencv2/core/utils/logger.hpp>
+#include <unistd.h>
 
 using namespace aubs::cli;
 
 namespace {
 
-void printUsage()
+QString usageText()
 {
     std::vector<Command> list = commands();
     std::sort(list.begin(), list.end(), [](const Command &a, const Command &b) { return a.name < b.name; });
@@ -30,13 +34,67 @@ void printUsage()
         text += QStringLiteral("  %1  %2\n").arg(c.name, -int(width)).arg(c.summary);
     text += QStringLiteral("\n`aubs <command> --help` describes each command.\n"
                            "Exit codes: 0 success, 1 internal failure, 2 bad input or usage.\n");
-    std::fputs(text.toUtf8().constData(), stdout);
+    return text;
+}
+
+// Bare `aubs` is a mistake: its usage goes to stderr beside the exit code 2; --help asks for it.
+void printUsage()
+{
+    printError(usageText().trimmed());
+}
+
+// What the command returned, unless its standard output was lost (a full disk, a closed pipe).
+int finished(int code, const QString &who)
+{
+    try {
+        finishOutput();
+    } catch (const OutputError &e) {
+        printError(QStringLiteral("%1: %2").arg(who, QString::fromUtf8(e.what())));
+        return kExitFailure;
+    }
+    return code;
+}
+
+// Only the tool's own one-line reason reaches the user: OpenCV, its FFmpeg and GStreamer
+// backends and Qt print warnings of their own ("raised OpenCV exception", "XDG_RUNTIME_DIR not
+// set") that say nothing a user can act on. OpenCV reads its variables when it first logs, so
+// they are set before anything else runs; a variable the user set is kept (for debugging).
+void silenceLibraries()
+{
+    setenv("OPENCV_LOG_LEVEL", "SILENT", 0);
+    setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);  // AV_LOG_QUIET
+    setenv("OPENCV_VIDEOIO_DEBUG", "0", 0);
+    setenv("GST_DEBUG", "0", 0);
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    qInstallMessageHandler([](QtMsgType type, const QMessageLogContext &, const QString &message) {
+        if (type == QtFatalMsg) {
+            std::fprintf(stderr, "aubs: %s\n", message.toLocal8Bit().constData());
+            std::abort();
+        }
+    });
+}
+
+// A descriptor 0, 1 or 2 that the caller closed (`aubs inspect X >&-`) would be handed to the
+// next file opened, so that "standard output" would land in an output file. /dev/null opened
+// read-only takes its place: writes to it fail (EBADF) and are reported as a failed stdout.
+void reserveStandardDescriptors()
+{
+    for (int fd = 0; fd <= 2; ++fd)
+        if (fcntl(fd, F_GETFD) < 0 && errno == EBADF) {
+            const int opened = open("/dev/null", O_RDONLY);
+            if (opened >= 0 && opened != fd) {
+                dup2(opened, fd);
+                close(opened);
+            }
+        }
 }
 
 }  // namespace
 
 int main(int argc, char **argv)
 {
+    reserveStandardDescriptors();
+    silenceLibraries();
     // A command that draws (a report's PDF) gets a QGuiApplication on the offscreen platform unless
     // one is chosen, so it runs headless; every other command stays on QCoreApplication.
     const bool gui = argc > 1 && std::any_of(commands().begin(), commands().end(), [&](const Command &c) {
@@ -55,12 +113,16 @@ int main(int argc, char **argv)
     const QStringList args = QCoreApplication::arguments();
     if (args.size() < 2 || args[1] == QLatin1String("--help") || args[1] == QLatin1String("-h") ||
         args[1] == QLatin1String("help")) {
-        printUsage();
-        return args.size() < 2 ? kExitBadInput : kExitOk;
+        if (args.size() < 2) {
+            printUsage();
+            return kExitBadInput;
+        }
+        printText(usageText());
+        return finished(kExitOk, QStringLiteral("aubs"));
     }
     if (args[1] == QLatin1String("--version")) {
         printLine(QStringLiteral("aubs " AUBS_VERSION));
-        return kExitOk;
+        return finished(kExitOk, QStringLiteral("aubs"));
     }
     const QString name = args[1];
     const auto &list = commands();
@@ -73,7 +135,7 @@ int main(int argc, char **argv)
     QStringList sub = args.mid(2);
     sub.prepend(args[0]);
     try {
-        return it->run(sub);
+        return finished(it->run(sub), QStringLiteral("aubs ") + name);
     } catch (const UsageError &e) {
         printError(QStringLiteral("aubs %1: %2").arg(name, QString::fromUtf8(e.what())));
     } catch (const aubs::FileError &e) {

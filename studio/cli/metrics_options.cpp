@@ -2,9 +2,11 @@
 
 #include "cli_support.h"
 #include "core/annotation/recording_windows.h"
+#include "core/io/atomic_write.h"
 
 #include <QDir>
 #include <QFileInfo>
+#include <QJsonObject>
 
 namespace aubs::cli {
 
@@ -21,17 +23,17 @@ KeyPattern pattern(const QString &text, const QString &option)
     }
 }
 
+// START:END in seconds on the ground truth's clock, both finite, START <= END (both inclusive).
 Interval interval(const QString &text, const QString &option)
 {
     const QStringList parts = text.split(QLatin1Char(':'));
-    bool ok1 = false, ok2 = false;
-    Interval iv;
-    if (parts.size() == 2) {
-        iv.start = parts[0].toDouble(&ok1);
-        iv.end = parts[1].toDouble(&ok2);
-    }
-    if (!ok1 || !ok2 || iv.end < iv.start)
-        throw UsageError(QStringLiteral("%1 expects START:END in seconds with START <= END, got '%2'").arg(option, text));
+    if (parts.size() != 2)
+        throw UsageError(QStringLiteral("%1 expects START:END in seconds, got '%2'").arg(option, text));
+    const Range seconds{-1e7, 1e7};
+    const Interval iv{number(parts[0], option + QStringLiteral(" START"), seconds),
+                      number(parts[1], option + QStringLiteral(" END"), seconds)};
+    if (iv.end < iv.start)
+        throw UsageError(QStringLiteral("%1 expects START <= END, got '%2'").arg(option, text));
     return iv;
 }
 
@@ -39,8 +41,11 @@ Interval interval(const QString &text, const QString &option)
 PredictionSource predictionSource(const QString &value)
 {
     const int eq = int(value.indexOf(QLatin1Char('=')));
-    if (eq > 0 && !QFileInfo::exists(value) && !value.left(eq).contains(QLatin1Char('/')))
+    if (eq > 0 && !QFileInfo::exists(value) && !value.left(eq).contains(QLatin1Char('/'))) {
+        if (eq + 1 == value.size())
+            throw UsageError(QStringLiteral("--pred %1: the path after '=' is empty (give NAME=PATH)").arg(value));
         return {value.left(eq), value.mid(eq + 1), {}};
+    }
     const QFileInfo info(value);
     return {info.isDir() ? QDir(value).dirName() : info.completeBaseName(), value, {}};
 }
@@ -50,8 +55,8 @@ PredictionSource predictionSource(const QString &value)
 void addMetricsOptions(QCommandLineParser &parser)
 {
     parser.addOption({QStringLiteral("gt"), QStringLiteral("Ground-truth file or folder."), QStringLiteral("PATH")});
-    parser.addOption({QStringLiteral("pred"), QStringLiteral("Prediction file or folder, optionally named: NAME=PATH (repeatable)."),
-                      QStringLiteral("[NAME=]PATH")});
+    addRepeatableOption(parser, {QStringLiteral("pred"), QStringLiteral("Prediction file or folder, optionally named: NAME=PATH (repeatable)."),
+                                 QStringLiteral("[NAME=]PATH")});
     parser.addOption({QStringLiteral("mode"), QStringLiteral("paper (by index, truncated; default) or time (interpolated at ground-truth times)."),
                       QStringLiteral("MODE"), QStringLiteral("paper")});
     parser.addOption({QStringLiteral("threshold"),
@@ -59,8 +64,8 @@ void addMetricsOptions(QCommandLineParser &parser)
                       QStringLiteral("X"), QStringLiteral("0")});
     parser.addOption({QStringLiteral("time-range"), QStringLiteral("Only frames between START and END seconds (ground-truth clock)."),
                       QStringLiteral("START:END")});
-    parser.addOption({QStringLiteral("interval"), QStringLiteral("Only frames inside these intervals (repeatable)."),
-                      QStringLiteral("START:END")});
+    addRepeatableOption(parser, {QStringLiteral("interval"), QStringLiteral("Only frames inside these intervals (repeatable)."),
+                                 QStringLiteral("START:END")});
     parser.addOption({QStringLiteral("offset"), QStringLiteral("Seconds added to prediction times in time mode (a known lag)."),
                       QStringLiteral("SECONDS"), QStringLiteral("0")});
     parser.addOption({QStringLiteral("keep-invalid"), QStringLiteral("Also score frames marked invalid (tracking lost).")});
@@ -75,12 +80,20 @@ void addMetricsOptions(QCommandLineParser &parser)
     parser.addOption({QStringLiteral("annotations"),
                       QStringLiteral("ELAN .eaf file, or a folder of <key>.eaf files, giving windows on the ground-truth clock."),
                       QStringLiteral("PATH")});
-    parser.addOption({QStringLiteral("include"),
+    addRepeatableOption(parser, {QStringLiteral("include"),
                       QStringLiteral("Only frames inside this tier's annotations, or some labels of it: TIER or TIER:LABEL1,LABEL2 (repeatable)."),
                       QStringLiteral("SELECTION")});
-    parser.addOption({QStringLiteral("exclude"), QStringLiteral("Leave out frames inside these annotations, e.g. \"tracking lost\" (repeatable)."),
+    addRepeatableOption(parser, {QStringLiteral("exclude"), QStringLiteral("Leave out frames inside these annotations, e.g. \"tracking lost\" (repeatable)."),
                       QStringLiteral("SELECTION")});
     parser.addOption({QStringLiteral("by-label"), QStringLiteral("Also score each label of this tier on its own."), QStringLiteral("TIER")});
+}
+
+QStringList metricsInputs(const QCommandLineParser &parser)
+{
+    QStringList inputs{parser.value(QStringLiteral("gt")), parser.value(QStringLiteral("annotations"))};
+    for (const QString &v : parser.values(QStringLiteral("pred")))
+        inputs << predictionSource(v).path;
+    return inputs;
 }
 
 MetricsRequest metricsRequest(const QCommandLineParser &parser)
@@ -88,6 +101,7 @@ MetricsRequest metricsRequest(const QCommandLineParser &parser)
     MetricsRequest r;
     if (!parser.isSet(QStringLiteral("gt")) || !parser.isSet(QStringLiteral("pred")))
         throw UsageError(QStringLiteral("--gt PATH and at least one --pred PATH are required"));
+    refuseOutputOntoInputs(parser.value(QStringLiteral("out")), metricsInputs(parser));
     r.pairing.groundTruthPath = parser.value(QStringLiteral("gt"));
     if (parser.isSet(QStringLiteral("gt-pattern")))
         r.pairing.groundTruthPattern = pattern(parser.value(QStringLiteral("gt-pattern")), QStringLiteral("--gt-pattern"));
@@ -107,24 +121,18 @@ MetricsRequest metricsRequest(const QCommandLineParser &parser)
     if (!mode)
         throw UsageError(QStringLiteral("--mode expects paper or time, got '%1'").arg(parser.value(QStringLiteral("mode"))));
     r.options.align.mode = *mode;
-    bool ok = false;
-    r.options.activation.threshold = parser.value(QStringLiteral("threshold")).toDouble(&ok);
-    if (!ok || r.options.activation.threshold < 0)
-        throw UsageError(QStringLiteral("--threshold expects a number >= 0, got '%1'").arg(parser.value(QStringLiteral("threshold"))));
-    r.options.align.predictionOffset = parser.value(QStringLiteral("offset")).toDouble(&ok);
-    if (!ok)
-        throw UsageError(QStringLiteral("--offset expects seconds, got '%1'").arg(parser.value(QStringLiteral("offset"))));
+    r.options.activation.threshold = numberOption(parser, QStringLiteral("threshold"), {0, 1000}, 0);
+    r.options.align.predictionOffset = numberOption(parser, QStringLiteral("offset"), {-3600, 3600}, 0);
     if (parser.isSet(QStringLiteral("time-range")))
         r.options.align.timeRange = interval(parser.value(QStringLiteral("time-range")), QStringLiteral("--time-range"));
     for (const QString &v : parser.values(QStringLiteral("interval")))
         r.options.align.intervals.push_back(interval(v, QStringLiteral("--interval")));
     r.options.align.skipInvalid = !parser.isSet(QStringLiteral("keep-invalid"));
-    r.bootstrap.resamples = parser.value(QStringLiteral("bootstrap")).toInt(&ok);
-    if (!ok || r.bootstrap.resamples < 0)
-        throw UsageError(QStringLiteral("--bootstrap expects a whole number >= 0, got '%1'").arg(parser.value(QStringLiteral("bootstrap"))));
+    r.bootstrap.resamples = int(wholeNumberOption(parser, QStringLiteral("bootstrap"), 0, kMaxBootstrapResamples, 2000));
+    bool ok = false;
     r.bootstrap.seed = parser.value(QStringLiteral("seed")).toULongLong(&ok);
     if (!ok)
-        throw UsageError(QStringLiteral("--seed expects a whole number, got '%1'").arg(parser.value(QStringLiteral("seed"))));
+        throw UsageError(QStringLiteral("--seed: expected a whole number in [0, 18446744073709551615], got %1").arg(parser.value(QStringLiteral("seed"))));
 
     annotation::WindowRequest windows;
     windows.pattern = r.pairing.groundTruthPattern;
@@ -150,7 +158,16 @@ MetricsRun runMetricsFromOptions(const QCommandLineParser &parser, const Metrics
     RunControl control;
     control.jobs = jobsOption(parser);
     control.progress = [](int done, int total, const QString &key) { reportProgress(done, total, key); };
-    return runMetrics(request, control, shard.index, shard.count);
+    MetricsRun run = runMetrics(request, control, shard.index, shard.count);
+    if (run.result.recordings.empty() && run.result.failures.empty()) {
+        reportProblems(run.result);
+        throw UsageError(QStringLiteral("no ground-truth/prediction pair found%1")
+                             .arg(shard.count > 1 ? QStringLiteral(" in shard %1/%2").arg(shard.index).arg(shard.count) : QString()));
+    }
+    if (shard.count > 1)  // so that `aubs merge` can tell a missing shard
+        run.result.settings.insert(QStringLiteral("shard"), QJsonObject{{QStringLiteral("index"), shard.index},
+                                                                        {QStringLiteral("count"), shard.count}});
+    return run;
 }
 
 void reportProblems(const MetricsResult &r)

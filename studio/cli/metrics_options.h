@@ -10,7 +10,9 @@
 namespace aubs::cli {
 
 void addMetricsOptions(QCommandLineParser &parser);
-// Throws UsageError for missing or malformed options.
+// Every path the options read (--gt, --pred, --annotations), for refuseOutputOntoInputs.
+QStringList metricsInputs(const QCommandLineParser &parser);
+// Throws UsageError for missing or malformed options, FileError when --out is one of the inputs.
 metrics::MetricsRequest metricsRequest(const QCommandLineParser &parser);
 // Runs the request with --jobs, --shard and progress on stderr.
 metrics::MetricsRun runMetricsFromOptions(const QCommandLineParser &parser, const metrics::MetricsRequest &request);

@@ -1,8 +1,8 @@
 #include "report_pdf.h"
 
-#include "core/io/file_error.h"
+#include "core/io/atomic_write.h"
 
-#include <QFile>
+#include <QBuffer>
 #include <QImage>
 #include <QPainter>
 #include <QPdfWriter>
@@ -48,16 +48,9 @@ QString tableHtml(const report::ReportTable &t)
     return h;
 }
 
-}  // namespace
-
-void writeReportPdf(const report::ReportDocument &doc, const QString &path)
+void printPdf(const report::ReportDocument &doc, QIODevice *device)
 {
-    QFile probe(path);
-    if (!probe.open(QIODevice::WriteOnly))
-        throw FileError(path, QStringLiteral("cannot write: %1").arg(probe.errorString()));
-    probe.close();
-
-    QPdfWriter writer(path);
+    QPdfWriter writer(device);
     writer.setPageSize(QPageSize(QPageSize::A4));
     // QTextDocument::print() lays an unpaginated document out inside a 2 cm margin of its own,
     // on top of the writer's: the writer gets none, and the figures are sized for the width
@@ -122,6 +115,17 @@ void writeReportPdf(const report::ReportDocument &doc, const QString &path)
     }
     text.setHtml(html);
     text.print(&writer);
+}
+
+}  // namespace
+
+void writeReportPdf(const report::ReportDocument &doc, const QString &path)
+{
+    // Drawn in memory, then written by the one atomic writer: a full disk leaves no partial PDF.
+    QBuffer pdf;
+    pdf.open(QIODevice::WriteOnly);
+    printPdf(doc, &pdf);
+    writeFileAtomically(path, pdf.data());
 }
 
 }  // namespace aubs::cli

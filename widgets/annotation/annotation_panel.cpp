@@ -3,7 +3,9 @@
 #include "core/annotation/eaf.h"
 #include "core/annotation/facs.h"
 #include "core/annotation/tab_export.h"
+#include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
+#include "core/project/project.h"
 #include "widgets/annotation/agreement_view.h"
 #include "widgets/annotation/annotation_list.h"
 #include "widgets/annotation/annotation_tracks_view.h"
@@ -15,7 +17,6 @@
 #include <QFileDialog>
 #include <QInputDialog>
 #include <QLabel>
-#include <QSaveFile>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QToolBar>
@@ -260,6 +261,7 @@ bool AnnotationPanel::importEaf(const QString &path)
 bool AnnotationPanel::exportEaf(const QString &path)
 {
     try {
+        refuseOutputOntoInputs(path, projectSourceFiles(m_session.project()));
         QStringList notes;
         writeEaf(m_annotations->set(), path, &notes);
         showMessage(notes.isEmpty() ? tr("Exported %1.").arg(path) : tr("Exported %1. %2").arg(path, notes.join(QLatin1Char(' '))),
@@ -276,10 +278,11 @@ bool AnnotationPanel::exportDelimited(const QString &path)
     TabExportOptions options;
     options.separator = path.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive) ? QLatin1Char(',') : QLatin1Char('\t');
     options.frameRate = m_session.frameRate();
-    const QByteArray bytes = annotation::exportDelimited(m_annotations->set(), options);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
-        showMessage(tr("Cannot write %1: %2").arg(path, file.errorString()), true);
+    try {
+        refuseOutputOntoInputs(path, projectSourceFiles(m_session.project()));
+        writeFileAtomically(path, annotation::exportDelimited(m_annotations->set(), options));
+    } catch (const FileError &e) {
+        showMessage(e.toString(), true);
         return false;
     }
     showMessage(tr("Exported %1.").arg(path), false);
