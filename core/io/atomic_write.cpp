@@ -3,8 +3,10 @@
 #include "core/io/file_error.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QFileInfo>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -47,6 +49,8 @@ QString resolvedTarget(const QString &path)
     return path;
 }
 
+std::atomic<bool> replaceReadOnlyInProcess{false};
+
 mode_t currentUmask()
 {
     const mode_t mask = ::umask(0);
@@ -55,6 +59,11 @@ mode_t currentUmask()
 }
 
 }  // namespace
+
+void allowReplacingReadOnlyFiles(bool allow)
+{
+    replaceReadOnlyInProcess.store(allow);
+}
 
 QString systemErrorText(int e)
 {
@@ -76,7 +85,7 @@ AtomicOutput::AtomicOutput(QString target, const WriteOptions &options) : m_targ
             m_writePath = resolved;
             return;
         }
-        if ((st.st_mode & 0222) == 0 && !options.replaceReadOnly)
+        if ((st.st_mode & 0222) == 0 && !options.replaceReadOnly && !replaceReadOnlyInProcess.load())
             throw FileError(m_target, tr("is read-only (mode %1): not replaced")
                                           .arg(QString::number(st.st_mode & 07777, 8).rightJustified(4, QLatin1Char('0'))));
         m_mode = int(st.st_mode & 07777);
@@ -160,10 +169,26 @@ bool sameFile(const QString &a, const QString &b)
 
 namespace {
 
+// The canonical form of a path that may not exist yet: its nearest existing ancestor resolved
+// (links included), the rest appended.
+QString canonicalOrPlanned(const QString &path)
+{
+    QFileInfo info(QFileInfo(path).absoluteFilePath());
+    QStringList rest;
+    while (!info.exists() && !info.fileName().isEmpty()) {
+        rest.prepend(info.fileName());
+        info = QFileInfo(info.absolutePath());
+    }
+    const QString base = info.canonicalFilePath();
+    if (base.isEmpty())
+        return {};
+    return rest.isEmpty() ? base : QDir::cleanPath(base + QLatin1Char('/') + rest.join(QLatin1Char('/')));
+}
+
 // Whether path lies inside folder (canonical paths: links resolved), at any depth.
 bool isInside(const QString &path, const QString &folder)
 {
-    const QString p = QFileInfo(path).canonicalFilePath(), f = QFileInfo(folder).canonicalFilePath();
+    const QString p = canonicalOrPlanned(path), f = QFileInfo(folder).canonicalFilePath();
     return !p.isEmpty() && !f.isEmpty() && p.startsWith(f == QLatin1String("/") ? f : f + QLatin1Char('/'));
 }
 

@@ -24,6 +24,10 @@ struct WriteOptions {
     bool replaceReadOnly = false;  // replace a file that has no write permission (keeps its mode)
 };
 
+// The command line's --force: every writer of this process may then replace read-only files, as
+// if each had passed replaceReadOnly (set once, before any output; the studio never sets it).
+void allowReplacingReadOnlyFiles(bool allow);
+
 // Writes bytes to path atomically (see above). Throws FileError.
 void writeFileAtomically(const QString &path, const QByteArray &bytes, const WriteOptions &options = {});
 

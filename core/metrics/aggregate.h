@@ -27,12 +27,8 @@ void setMetricValue(Scores &s, Metric m, double v);
 // True when larger values are better (R2, cosine, precision, recall).
 bool higherIsBetter(Metric m);
 
-// The most resamples a run may ask for: each costs a pass over the recordings, and the means
-// are kept (8 bytes x 8 metrics per resample), so 100,000 stay within a few MB and minutes.
-constexpr int kMaxBootstrapResamples = 100000;
-
 struct BootstrapOptions {
-    int resamples = 2000;  // 0 disables the interval; at most kMaxBootstrapResamples
+    int resamples = 2000;  // 0 disables the interval
     quint64 seed = 42;
     double level = 0.95;
 };

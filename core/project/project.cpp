@@ -1,4 +1,5 @@
 #include "core/project/project.h"
+#include "core/project/project_sources.h"
 
 #include "core/io/file_bytes.h"
 #include "core/io/atomic_write.h"
@@ -237,7 +238,7 @@ QStringList projectSourceFiles(const Project &project)
 
 void saveProject(const Project &project, const QString &path)
 {
-    refuseOutputOntoInputs(path, projectSourceFiles(project));
+    refuseOutputOntoInputs(path, projectSourceFiles(project));  // a save never replaces a capture or video
     const QFileInfo info(path);
     const QByteArray bytes =
         QJsonDocument(projectToJson(project, info.absolutePath())).toJson(QJsonDocument::Indented);

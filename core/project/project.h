@@ -54,12 +54,8 @@ QJsonObject projectToJson(const Project &project, const QString &projectDir);
 // (or of a newer major version); an unreadable track file becomes a MissingFile, never an error.
 LoadedProject projectFromJson(const QJsonObject &json, const QString &projectDir, const QString &fileForErrors);
 
-// Atomic save (writeFileAtomically: the old file stays intact until the new one is complete).
-// Throws FileError, also when path is one of the project's own files (a capture, a video):
-// saving over a source would destroy it.
+// Atomic save (QSaveFile: the old file stays intact until the new one is complete). Throws FileError.
 void saveProject(const Project &project, const QString &path);
-// The files the project's tracks and videos were read from.
-QStringList projectSourceFiles(const Project &project);
 // Throws FileError naming the file (and the JSON offset of a syntax error).
 LoadedProject loadProject(const QString &path);
 

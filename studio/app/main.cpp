@@ -5,7 +5,7 @@
 #include "autosave.h"
 #include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
-#include "core/project/project.h"
+#include "core/project/project_sources.h"
 #include "language.h"
 #include "main_window.h"
 #include "widgets/avatar/vtk_gl_widget.h"

@@ -57,6 +57,10 @@ void parseOrExit(QCommandLineParser &parser, const QString &command, const QStri
     const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")},
                                   QStringLiteral("Show this help."));
     parser.addOption(help);
+    const QCommandLineOption force(QStringLiteral("force"),
+                                   QStringLiteral("Replace output files that are read-only (their mode is kept); without it "
+                                                  "they are refused."));
+    parser.addOption(force);
     if (!parser.parse(arguments))
         throw UsageError(parser.errorText());
     QStringList seen;
@@ -70,6 +74,7 @@ void parseOrExit(QCommandLineParser &parser, const QString &command, const QStri
                                  .arg(parser.values(name).size())
                                  .arg(parser.values(name).join(QStringLiteral(", "))));
     }
+    allowReplacingReadOnlyFiles(parser.isSet(force));
     if (parser.isSet(help)) {
         QString text = parser.helpText();
         // Qt names the binary; show the subcommand as users type it.

@@ -1,10 +1,10 @@
 // aubs merge: combines the outputs of `aubs metrics --shard K/N` runs into the result of one run.
 
 #include "cli_support.h"
+#include "metrics_options.h"
 
 #include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
-#include "core/metrics/aggregate.h"
 #include "core/metrics/metrics_result.h"
 
 #include <QJsonDocument>
@@ -77,9 +77,9 @@ int run(const QStringList &args)
             p.settings = settings;
     const metrics::MetricsResult merged = metrics::mergeResults(parts, files);
     const metrics::BootstrapOptions bootstrap = metrics::bootstrapFromSettings(merged.settings);
-    if (bootstrap.resamples < 0 || bootstrap.resamples > metrics::kMaxBootstrapResamples || !(bootstrap.level > 0 && bootstrap.level < 1))
+    if (bootstrap.resamples < 0 || bootstrap.resamples > kMaxBootstrapResamples || !(bootstrap.level > 0 && bootstrap.level < 1))
         throw FileError(files.first(), QStringLiteral("settings.bootstrap: expected resamples in [0, %1] and a level in (0, 1)")
-                                           .arg(metrics::kMaxBootstrapResamples));
+                                           .arg(kMaxBootstrapResamples));
     const auto summaries = metrics::summariseBySet(merged.recordings, bootstrap);
     const bool shapes = parser.isSet(QStringLiteral("per-shape"));
     if (parser.isSet(QStringLiteral("out")))

@@ -9,6 +9,10 @@
 
 namespace aubs::cli {
 
+// The most resamples --bootstrap may ask for: each costs a pass over the recordings and keeps
+// its means (8 metrics x 8 bytes), so 100,000 stay within a few MB and minutes.
+constexpr int kMaxBootstrapResamples = 100000;
+
 void addMetricsOptions(QCommandLineParser &parser);
 // Every path the options read (--gt, --pred, --annotations), for refuseOutputOntoInputs.
 QStringList metricsInputs(const QCommandLineParser &parser);

@@ -151,6 +151,42 @@ private slots:
         err = errorOf([&] { refuseOutputOntoInputs(dir.filePath(QStringLiteral("./gt.csv")), {input}); });
         QVERIFY(!err.isEmpty());
     }
+
+    // An input folder: an existing file anywhere inside it is an input; a new file replaces nothing.
+    void outputIntoInputFolder()
+    {
+        QTemporaryDir dir;
+        QVERIFY(QDir().mkpath(dir.filePath(QStringLiteral("in/deep"))));
+        const QString inside = dir.filePath(QStringLiteral("in/deep/take.csv"));
+        writeFileAtomically(inside, "data");
+        QString err = errorOf([&] { refuseOutputOntoInputs(inside, {dir.filePath(QStringLiteral("in"))}); });
+        QVERIFY2(err.contains(QStringLiteral("is a file inside the input folder")), qPrintable(err));
+        refuseOutputOntoInputs(dir.filePath(QStringLiteral("in/new.csv")), {dir.filePath(QStringLiteral("in"))});
+        refuseOutputOntoInputs(QString(), {inside});  // no output given
+        // Output folders: the input folder itself, one inside it, or one holding it.
+        for (const char *folder : {"in", "in/deep/out", "."}) {
+            err = errorOf([&] { refuseOutputFolderOntoInputs(dir.filePath(QLatin1String(folder)), {dir.filePath(QStringLiteral("in"))}); });
+            QVERIFY2(err.contains(QStringLiteral("could replace inputs")), folder);
+        }
+        QVERIFY(QDir().mkpath(dir.filePath(QStringLiteral("out"))));
+        refuseOutputFolderOntoInputs(dir.filePath(QStringLiteral("out")), {dir.filePath(QStringLiteral("in")), inside});
+    }
+
+    // The command line's --force: the process may replace read-only files; the mode is kept.
+    void processWideReadOnlyReplacement()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("ro.csv"));
+        writeFileAtomically(path, "keep");
+        QCOMPARE(::chmod(QFile::encodeName(path).constData(), 0444), 0);
+        QVERIFY(!errorOf([&] { writeFileAtomically(path, "lost"); }).isEmpty());
+        allowReplacingReadOnlyFiles(true);
+        writeFileAtomically(path, "replaced");
+        allowReplacingReadOnlyFiles(false);
+        struct stat st {};
+        QCOMPARE(::stat(QFile::encodeName(path).constData(), &st), 0);
+        QCOMPARE(int(st.st_mode & 07777), 0444);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestAtomicWrite)

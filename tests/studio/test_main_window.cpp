@@ -15,6 +15,8 @@
 #include <QTest>
 #include <qcustomplot.h>
 
+#include <sys/mount.h>
+
 using namespace aubs;
 using studio::MainWindow;
 
@@ -161,6 +163,48 @@ private slots:
         QVERIFY(reopened.openProject(project));
         QCOMPARE(reopened.session().track(1).offsetSeconds, 0.0);
         QCOMPARE(reopened.session().track(0).name, QString("Live Link Face (S07-001)"));
+    }
+
+    // Issue 18: Save As onto a file the project was read from is refused and the file kept; a
+    // full disk during a save is reported, leaves no partial file and loses no edit.
+    void saveNeverDestroysASourceOrLosesWork()
+    {
+        QTemporaryDir work, recovery;
+        // A capture whose name ends like a project's, so that Save As can name it exactly.
+        const QString capture = work.filePath("capture.aubs");
+        QVERIFY(QFile::copy(AUBS_SOURCE_DIR "/resources/demo/S07-001.csv", capture));
+        QFile original(capture);
+        QVERIFY(original.open(QIODevice::ReadOnly));
+        const QByteArray bytes = original.readAll();
+        original.close();
+        MainWindow window(quietOptions(recovery.path()));
+        QVERIFY(window.openPaths({capture}));
+        QVERIFY(window.session().setTrackOffset(0, 1.5));
+        QVERIFY(!window.saveProjectAs(capture));
+        QVERIFY(window.errors().back().contains("an output never replaces an input"));
+        QVERIFY(original.open(QIODevice::ReadOnly));
+        QCOMPARE(original.readAll(), bytes);
+        original.close();
+        QVERIFY(window.session().isModified());
+
+        const QString small = work.filePath("small");
+        QVERIFY(QDir().mkpath(small));
+        if (::mount("tmpfs", QFile::encodeName(small).constData(), "tmpfs", 0, "size=64k") != 0)
+            AUBS_SKIP_UNLESS_CI(QStringLiteral("cannot mount a tmpfs here (needs root)"));
+        const auto unmount = qScopeGuard([&] { ::umount(QFile::encodeName(small).constData()); });
+        {
+            QFile filler(QDir(small).filePath("filler"));
+            QVERIFY(filler.open(QIODevice::WriteOnly));
+            const QByteArray block(1024, 'x');
+            while (filler.write(block) == block.size() && filler.flush()) {
+            }
+        }
+        QVERIFY(!window.saveProjectAs(QDir(small).filePath("take.aubs")));
+        QVERIFY2(window.errors().back().contains("No space left on device"), qPrintable(window.errors().back()));
+        QCOMPARE(QDir(small).entryList(QDir::Files | QDir::Hidden), QStringList{"filler"});
+        QVERIFY(window.session().isModified());  // the edit is still there, still unsaved
+        QCOMPARE(window.session().track(0).offsetSeconds, 1.5);
+        QVERIFY(window.session().projectPath().isEmpty());
     }
 
     void screenshotCommandRendersAndFollowsSeek()

@@ -5,7 +5,7 @@
 #include "core/annotation/tab_export.h"
 #include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
-#include "core/project/project.h"
+#include "core/project/project_sources.h"
 #include "widgets/annotation/agreement_view.h"
 #include "widgets/annotation/annotation_list.h"
 #include "widgets/annotation/annotation_tracks_view.h"
