@@ -13,17 +13,20 @@
 namespace aubs::cli {
 namespace {
 
-// JSON shard outputs name their shard (K of N): every one of 1..N must be given, once. The
-// shard numbers are then dropped, so that the shards' settings compare equal.
+// JSON shard outputs name their shard (K of N): every one of 1..N must be given, once; a CSV
+// input names none and may be any of the missing ones. The shard numbers are then dropped, so
+// that the shards' settings compare equal.
 void checkShardsComplete(std::vector<metrics::MetricsResult> &parts, const QStringList &files)
 {
-    int count = 0;
+    int count = 0, unnamed = 0;
     QMap<int, QString> given;
     for (size_t i = 0; i < parts.size(); ++i) {
         const QJsonObject shard = parts[i].settings.value(QStringLiteral("shard")).toObject();
         parts[i].settings.remove(QStringLiteral("shard"));
-        if (shard.isEmpty())
+        if (shard.isEmpty()) {
+            ++unnamed;
             continue;
+        }
         const int k = shard.value(QStringLiteral("index")).toInt(), n = shard.value(QStringLiteral("count")).toInt();
         if (n < 1 || k < 1 || k > n)
             throw FileError(files[int(i)], QStringLiteral("settings.shard: expected index K and count N with 1 <= K <= N"));
@@ -38,7 +41,7 @@ void checkShardsComplete(std::vector<metrics::MetricsResult> &parts, const QStri
     for (int k = 1; k <= count; ++k)
         if (!given.contains(k))
             missing << QStringLiteral("%1/%2").arg(k).arg(count);
-    if (!missing.isEmpty())
+    if (missing.size() > unnamed)
         throw UsageError(QStringLiteral("shard %1 missing: give the output of every `aubs metrics --shard K/%2` run")
                              .arg(missing.join(QStringLiteral(", ")))
                              .arg(count));

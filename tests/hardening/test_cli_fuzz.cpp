@@ -173,12 +173,16 @@ private slots:
 
     void randomCommandLines()
     {
-        const int runs = qEnvironmentVariableIsSet("AUBS_FUZZ_RUNS") ? qEnvironmentVariableIntValue("AUBS_FUZZ_RUNS") : 150;
+        // By default 150 runs or 200 s, whichever first (QtTest stops a test function at 300 s);
+        // a campaign sets AUBS_FUZZ_RUNS and QTEST_FUNCTION_TIMEOUT and has no time budget.
+        const bool campaign = qEnvironmentVariableIsSet("AUBS_FUZZ_RUNS");
+        const int runs = campaign ? qEnvironmentVariableIntValue("AUBS_FUZZ_RUNS") : 150;
         const auto before = digests(m_inputs);
         QElapsedTimer clock;
         clock.start();
         QMap<int, int> codes;
-        for (int i = 0; i < runs; ++i) {
+        int done = 0;
+        for (; done < runs && (campaign || clock.elapsed() < 200000); ++done) {
             const QStringList args = randomCommandLine();
             QProcess p;
             p.setWorkingDirectory(m_outputs);
@@ -204,8 +208,9 @@ private slots:
                 QVERIFY2(after.value(it.key()) == it.value(), qPrintable(line + QStringLiteral(": changed or removed ") + it.key()));
             ++codes[p.exitCode()];
         }
-        qInfo("%d command lines in %.1f s: exit 0 x%d, 1 x%d, 2 x%d", runs, clock.elapsed() / 1000.0, codes.value(0), codes.value(1),
+        qInfo("%d command lines in %.1f s: exit 0 x%d, 1 x%d, 2 x%d", done, clock.elapsed() / 1000.0, codes.value(0), codes.value(1),
               codes.value(2));
+        QVERIFY(done >= 20);  // a run that did next to nothing proves nothing
     }
 };
 

@@ -170,9 +170,10 @@ private slots:
     void saveNeverDestroysASourceOrLosesWork()
     {
         QTemporaryDir work, recovery;
-        // A capture whose name ends like a project's, so that Save As can name it exactly.
-        const QString capture = work.filePath("capture.aubs");
+        // Save As adds ".aubs" to a name without it; a link with that name reaches the capture.
+        const QString capture = work.filePath("capture.csv"), link = work.filePath("take.aubs");
         QVERIFY(QFile::copy(AUBS_SOURCE_DIR "/resources/demo/S07-001.csv", capture));
+        QVERIFY(QFile::link(capture, link));
         QFile original(capture);
         QVERIFY(original.open(QIODevice::ReadOnly));
         const QByteArray bytes = original.readAll();
@@ -180,7 +181,7 @@ private slots:
         MainWindow window(quietOptions(recovery.path()));
         QVERIFY(window.openPaths({capture}));
         QVERIFY(window.session().setTrackOffset(0, 1.5));
-        QVERIFY(!window.saveProjectAs(capture));
+        QVERIFY(!window.saveProjectAs(link));
         QVERIFY(window.errors().back().contains("an output never replaces an input"));
         QVERIFY(original.open(QIODevice::ReadOnly));
         QCOMPARE(original.readAll(), bytes);

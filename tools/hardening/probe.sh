@@ -35,7 +35,7 @@ sed 's/TIME_VALUE="4250"/TIME_VALUE="999999999999999"/' "$IN/eaf/session.eaf" > 
 ffmpeg -v quiet -f lavfi -i testsrc=duration=2:size=160x120:rate=30 -c:v mpeg4 -movflags +faststart "$W/whole.mp4"
 head -c $(( $(stat -c %s "$W/whole.mp4") / 2 )) "$W/whole.mp4" > "$IN/cut.mp4"
 echo keep > "$W/out/readonly.csv"; chmod 0444 "$W/out/readonly.csv"
-"$AUBS" metrics --gt "$IN/gt" --pred "$IN/pred" --bootstrap 0 --shard 1/2 --out "$W/out/part-1.json" > /dev/null 2>&1
+"$AUBS" metrics --gt "$IN/gt/take.csv" --pred "$IN/pred/_pred_take.csv" --bootstrap 0 --shard 1/2 --out "$W/out/part-1.json" > /dev/null 2>&1
 digest() { (cd "$IN" && find . -type f -print0 | sort -z | xargs -0 sha256sum | sha256sum); }
 BEFORE=$(digest)
 echo "| # | case | exit | peak RSS MB | inputs intact | stderr (first line) |"
@@ -48,7 +48,8 @@ probe() {  # probe NAME [--stdout FILE|--closed] -- ARGS...
     [ "$1" = -- ] && shift
     N=$((N + 1))
     if [ $closed = 1 ]; then
-        /usr/bin/time -f %M -o "$W/rss" "$AUBS" "$@" >&- 2> "$W/err"
+        # time opens its -o file first: the shell closes stdout only for aubs itself
+        /usr/bin/time -f %M -o "$W/rss" bash -c 'exec "$0" "$@" >&-' "$AUBS" "$@" 2> "$W/err"
     else
         /usr/bin/time -f %M -o "$W/rss" "$AUBS" "$@" > "$redirect" 2> "$W/err"
     fi
@@ -76,17 +77,18 @@ probe "render --video V --out V" -- render --weights "$IN/gt/take.csv" --side-by
 probe "merge --out onto its shard" -- merge "$W/out/part-1.json" --out "$W/out/part-1.json"
 probe "inspect > /dev/full" --stdout /dev/full -- inspect "$IN/gt/take.csv"
 probe "inspect with stdout closed" --closed -- inspect "$IN/gt/take.csv"
-probe "metrics --json > /dev/full" --stdout /dev/full -- metrics --gt "$IN/gt" --pred "$IN/pred" --json
+probe "metrics --json > /dev/full" --stdout /dev/full -- metrics --gt "$IN/gt/take.csv" --pred "$IN/pred/_pred_take.csv" --json
 probe "convert onto a read-only (0444) file" -- convert "$IN/gt/take.csv" "$W/out/readonly.csv"
 probe "convert --force onto it (mode after: see below)" -- convert --force "$IN/gt/take.csv" "$W/out/readonly.csv"
 MODE=$(stat -c %a "$W/out/readonly.csv")
 mkdir -p "$W/small"
 if mount -t tmpfs -o size=64k tmpfs "$W/small" 2>/dev/null; then
     probe "convert onto a 64 KiB tmpfs" -- convert "$IN/gt/take.csv" "$W/small/take.csv"
+    head -c 1M /dev/zero > "$W/small/filler" 2>/dev/null  # fills it to the last byte
     probe "compare-video --out onto a full tmpfs" -- compare-video "$IN/video/a.mp4" "$IN/video/b.mp4" --max-frames 3 --out "$W/small/c.csv"
-    LEFT=$(ls -A "$W/small" | wc -l)
+    LEFT=$(ls -A "$W/small" | grep -vc '^filler$')
 fi
-probe "metrics --bootstrap 1000000000" -- metrics --gt "$IN/gt" --pred "$IN/pred" --bootstrap 1000000000
+probe "metrics --bootstrap 1000000000" -- metrics --gt "$IN/gt/take.csv" --pred "$IN/pred/_pred_take.csv" --bootstrap 1000000000
 probe "agree --rate 1e12" -- agree --eaf "$IN/eaf/session.eaf" --tier speech-A --tier2 speech-A --rate 1e12
 probe ".eaf with TIME_VALUE 999999999999999" -- annotate info --eaf "$IN/huge.eaf"
 probe "lag ncc-time --resample-hz 1e7" -- lag --method ncc-time --openface "$IN/of/OpenFace_Test.csv" --arkit "$IN/gt/take.csv" --resample-hz 1e7
@@ -94,8 +96,8 @@ probe "lag ncc-time --resample-hz 1000 (valid, long grid)" -- lag --method ncc-t
 probe "render --set jawOpen=nan" -- render --set jawOpen=nan --out "$W/out/x.png"
 probe "inspect --rate inf" -- inspect --rate inf "$IN/gt/take.csv"
 probe "convert --rate 1e300" -- convert --rate 1e300 "$IN/gt/take.csv" "$W/out/x.csv"
-probe "metrics --threshold nan" -- metrics --gt "$IN/gt" --pred "$IN/pred" --threshold nan
-probe "metrics --time-range nan:inf" -- metrics --gt "$IN/gt" --pred "$IN/pred" --time-range nan:inf
+probe "metrics --threshold nan" -- metrics --gt "$IN/gt/take.csv" --pred "$IN/pred/_pred_take.csv" --threshold nan
+probe "metrics --time-range nan:inf" -- metrics --gt "$IN/gt/take.csv" --pred "$IN/pred/_pred_take.csv" --time-range nan:inf
 probe "render --time -3" -- render --weights "$IN/gt/take.csv" --time -3 --out "$W/out/x.png"
 probe "render --time 99999" -- render --weights "$IN/gt/take.csv" --time 99999 --out "$W/out/x.png"
 probe "metrics with zero pairs" -- metrics --gt "$W/out" --pred "$IN/pred"
@@ -108,15 +110,15 @@ probe "a FIFO as input" -- inspect "$W/fifo.csv"
 probe "a device as input (/dev/zero)" -- inspect --format plain /dev/zero
 probe "a huge .npy shape" -- inspect "$IN/shape.npy"
 probe "render --weights on an OpenFace CSV" -- render --weights "$IN/of/OpenFace_Test.csv" --time 1 --out "$W/out/x.png"
-probe "report --shapes fooBar" -- report --gt "$IN/gt" --pred "$IN/pred" --shapes fooBar --out "$W/out/r.html"
+probe "report --shapes fooBar" -- report --gt "$IN/gt/take.csv" --pred "$IN/pred/_pred_take.csv" --shapes fooBar --out "$W/out/r.html"
 probe "--gt given twice" -- metrics --gt "$IN/gt" --gt "$IN/pred" --pred "$IN/pred"
 probe "merge of shard 1 of 2" -- merge "$W/out/part-1.json"
 probe "an mp4 cut in half" -- inspect "$IN/cut.mp4"
 probe "bare aubs" --
-probe "report without XDG_RUNTIME_DIR" -- report --gt "$IN/gt" --pred "$IN/pred" --bootstrap 0 --out "$W/out/r.html"
+probe "report without XDG_RUNTIME_DIR" -- report --gt "$IN/gt/take.csv" --pred "$IN/pred/_pred_take.csv" --bootstrap 0 --out "$W/out/r.html"
 if [ -n "$BIG" ]; then
     probe "metrics on a 1M-row pair" -- metrics --gt "$BIG/gt/big.csv" --pred "$BIG/pred/_pred_big.csv" --bootstrap 0
     probe "convert of a 1M-row track" -- convert --format plain "$BIG/gt/big.csv" "$W/out/big.csv"
 fi
 echo
-echo "read-only file after --force: mode $MODE; files left on the full tmpfs: ${LEFT:-not mounted} (the 64 KiB fragment of issue 18.4 would be 1)"
+echo "read-only file after --force: mode $MODE; files left on the tmpfs beside the filler: ${LEFT:-not mounted} (issue 18.4 left a 64 KiB fragment)"
