@@ -54,7 +54,8 @@ QJsonObject projectToJson(const Project &project, const QString &projectDir);
 // (or of a newer major version); an unreadable track file becomes a MissingFile, never an error.
 LoadedProject projectFromJson(const QJsonObject &json, const QString &projectDir, const QString &fileForErrors);
 
-// Atomic save (QSaveFile: the old file stays intact until the new one is complete). Throws FileError.
+// Atomic save (writeFileAtomically: the old file stays intact until the new one is complete).
+// Throws FileError, also for a path that is one of the project's own files (project_sources.h).
 void saveProject(const Project &project, const QString &path);
 // Throws FileError naming the file (and the JSON offset of a syntax error).
 LoadedProject loadProject(const QString &path);
