@@ -4,6 +4,9 @@
 // --screenshot renders the window as it would appear (after the video frames are decoded) and exits;
 // --help and --version answer without a display.
 #include "autosave.h"
+#include "core/io/atomic_write.h"
+#include "core/io/file_error.h"
+#include "core/project/project_sources.h"
 #include "language.h"
 #include "core/i18n/translators.h"
 #include "main_window.h"
@@ -15,6 +18,8 @@
 #include <QSurfaceFormat>
 
 #include <QApplication>
+#include <QBuffer>
+#include <QFileInfo>
 #include <QCommandLineParser>
 #include <QDockWidget>
 #include <QEventLoop>
@@ -210,8 +215,18 @@ int main(int argc, char **argv)
         if (!window.settle())
             QTextStream(stderr) << "aubs-studio: the video did not settle in 10 s; the screenshot may be stale\n";
         const QString file = parser.value(shot);
-        if (!window.grab().save(file))
-            return fail(QStringLiteral("cannot write %1").arg(file));
+        // Encoded in memory (the format from the suffix), then written by the one atomic writer.
+        const QByteArray format = QFileInfo(file).suffix().isEmpty() ? QByteArray("PNG") : QFileInfo(file).suffix().toLatin1();
+        QBuffer png;
+        png.open(QIODevice::WriteOnly);
+        if (!window.grab().save(&png, format.constData()))
+            return fail(QStringLiteral("cannot encode %1").arg(file));
+        try {
+            aubs::refuseOutputOntoInputs(file, aubs::projectSourceFiles(window.session().project()));
+            aubs::writeFileAtomically(file, png.data());
+        } catch (const aubs::FileError &e) {
+            return fail(e.toString());
+        }
         return opened ? 0 : 2;
     }
     if (const QString mode = qEnvironmentVariable("AUBS_TEST_EDIT_LOOP"); !mode.isEmpty())
