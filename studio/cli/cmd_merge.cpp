@@ -62,14 +62,19 @@ int run(const QStringList &args)
                                "intervals recomputed over all of them. Shards must share every option.\n"
                                "CSV inputs carry no settings; the bootstrap then uses its defaults (2000, seed 42).\n"
                                "Example: aubs merge part-1.json part-2.json --out all.json\n"
-                               "Models of `aubs train --sweep` (.aubsmodel) are printed in the layout of the paper's Table 1."),
+                               "Models of `aubs train --sweep` (.aubsmodel) are printed (or written with --out) in the layout\n"
+                               "of the paper's Table 1."),
                 args);
     const QStringList files = parser.positionalArguments();
     if (files.isEmpty())
         throw UsageError(QStringLiteral("give the shard outputs to merge"));
     refuseOutputOntoInputs(parser.value(QStringLiteral("out")), files);
     if (std::all_of(files.begin(), files.end(), [](const QString &f) { return f.endsWith(QLatin1String(".aubsmodel")); })) {
-        std::fputs(train::sweepTableText(files).toUtf8().constData(), stdout);
+        const QString table = train::sweepTableText(files);
+        if (parser.isSet(QStringLiteral("out")))
+            writeFileAtomically(parser.value(QStringLiteral("out")), table.toUtf8());
+        else
+            printText(table);
         return kExitOk;
     }
     std::vector<metrics::MetricsResult> parts;
