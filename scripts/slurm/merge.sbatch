@@ -21,7 +21,18 @@ shift 4
 parts=()
 case "$command" in
   metrics) for ((k = 1; k <= count; ++k)); do parts+=("$out/part-$k.json"); done ;;
-  lag) for ((k = 1; k <= count; ++k)); do parts+=("$out/part-$k.csv"); done ;;
+  lag)
+    # A lag table's shards hold disjoint recordings: the table is the first part's header and
+    # every part's rows (grouped by shard, not interleaved as one run orders them). Written beside
+    # the result and renamed into place, so that a half table is never left under its name.
+    for ((k = 1; k <= count; ++k)); do
+      [[ -f "$out/part-$k.csv" ]] || { echo "$0: $out/part-$k.csv is missing (shard $k of $count)" >&2; exit 2; }
+      parts+=("$out/part-$k.csv")
+    done
+    tmp="$(mktemp "$(dirname "$result")/.$(basename "$result").XXXXXX")"
+    { head -n 1 "${parts[0]}"; for p in "${parts[@]}"; do tail -n +2 "$p"; done; } > "$tmp"
+    chmod 644 "$tmp" && mv -f "$tmp" "$result"
+    exit 0 ;;
   train)
     shopt -s nullglob
     parts=("$out"/*.aubsmodel)
