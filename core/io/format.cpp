@@ -212,7 +212,7 @@ Track readTrack(const QString &path, Format format, const ReadOptions &options)
     if (got != size)
         throw FileError(path, tr("read error: %1").arg(f.errorString()));
     if (format == Format::LiveLinkFace)
-        return parseLiveLinkFace(bytes, path, options, readLiveLinkTake(path));
+        return parseLiveLinkFace(bytes, path, options, readLiveLinkSidecars(path));
     return parseTrack(bytes, path, format, options);
 }
 

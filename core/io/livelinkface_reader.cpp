@@ -61,11 +61,65 @@ std::optional<LiveLinkTake> readLiveLinkTake(const QString &csvPath)
     const QJsonObject o = doc.object();
     LiveLinkTake take;
     take.path = takePath;
-    take.fps = o.value(QLatin1String("fps")).toDouble(0.0);
-    if (!(take.fps > 0))
-        throw FileError(takePath, tr("expected a positive number 'fps' (the take's timecode rate)"));
+    const double fps = o.value(QLatin1String("videoTargetFrameRate")).toDouble(0.0);
+    take.fps = fps > 0 && fps <= 1000 ? fps : 0.0;
     take.frames = o.value(QLatin1String("frames")).toInt(0);
     return take;
+}
+
+std::optional<LiveLinkFrameLog> readLiveLinkFrameLog(const QString &csvPath)
+{
+    const QString logPath = QFileInfo(csvPath).dir().filePath(QStringLiteral("frame_log.csv"));
+    if (!QFileInfo::exists(logPath))
+        return std::nullopt;
+    CsvReader csv = CsvReader::open(logPath);
+    csv.setDelimiter(',');
+    LiveLinkFrameLog log;
+    log.path = logPath;
+    const auto integer = [&](std::string_view f, int column, const char *what) {
+        qint64 v = 0;
+        const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
+        if (ec != std::errc() || end != f.data() + f.size())
+            csv.fail(tr("expected a whole number (%1), found '%2'").arg(QLatin1String(what), fieldText(f)), column);
+        return v;
+    };
+    std::vector<std::string_view> fields;
+    while (csv.readRow(fields)) {
+        if (fields.size() < 4)
+            csv.fail(tr("expected KIND,index,timestamp,timescale,... (at least 4 fields), found %1").arg(fields.size()));
+        if (fields[0] != "B")
+            continue;  // video frames (V) and audio start (A): the reader uses the blend-shape rows
+        const qint64 index = integer(fields[1], 2, "index");
+        const qint64 value = integer(fields[2], 3, "timestamp");
+        const qint64 timescale = integer(fields[3], 4, "timescale");
+        if (index != qint64(log.value.size()))
+            csv.fail(tr("expected blend-shape row index %1, found %2").arg(log.value.size()).arg(index), 2);
+        if (timescale <= 0 || (log.timescale && timescale != log.timescale))
+            csv.fail(tr("expected the timescale %1 of the first row (a positive number), found %2").arg(log.timescale).arg(timescale), 4);
+        if (!log.value.empty() && value < log.value.back())
+            csv.fail(tr("timestamp is earlier than the previous row's"), 3);
+        log.timescale = timescale;
+        log.value.push_back(value);
+    }
+    return log;
+}
+
+LiveLinkSidecars readLiveLinkSidecars(const QString &csvPath)
+{
+    LiveLinkSidecars s;
+    try {
+        s.take = readLiveLinkTake(csvPath);
+    } catch (const FileError &e) {
+        s.notes << tr("take.json ignored: %1").arg(e.toString());
+    }
+    try {
+        s.frameLog = readLiveLinkFrameLog(csvPath);
+    } catch (const FileError &e) {
+        s.notes << tr("frame_log.csv ignored: %1").arg(e.toString());
+    }
+    if (s.take && !(s.take->fps > 0))
+        s.notes << tr("%1 has no positive 'videoTargetFrameRate': timecode rate inferred").arg(s.take->path);
+    return s;
 }
 
 bool looksLikeLiveLinkFaceHeader(const QStringList &header)
@@ -74,8 +128,9 @@ bool looksLikeLiveLinkFaceHeader(const QStringList &header)
 }
 
 Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const ReadOptions &options,
-                        const std::optional<LiveLinkTake> &take)
+                        const LiveLinkSidecars &sidecars)
 {
+    const std::optional<LiveLinkTake> &take = sidecars.take;
     CsvReader csv(bytes, path);
     const QStringList header = csv.readHeader();
     const qint64 headerLine = csv.lineNumber();
@@ -166,6 +221,7 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
     builder.notes << tr("Live Link Face CSV, header '%1'%2").arg(countCol >= 0 ? header[countCol] : tr("without a count column"),
                                                                indexColumn ? tr(", leading index column skipped") : QString());
     builder.notes << mappingNotes(columns);
+    builder.notes << sidecars.notes;
     if (zeroCount)
         builder.notes << tr("%1 rows with %2 = 0 (tracking lost) marked invalid, values NaN").arg(zeroCount).arg(header[countCol]);
     if (missingRows)
@@ -190,19 +246,23 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
         int maxFrame = 0;
         for (const Timecode &tc : timecodes)
             maxFrame = std::max(maxFrame, tc.frames);
+        if (tcRate > 0 && maxFrame >= tcRate) {
+            builder.notes << tr("%1 ignored: its %2 fps has no frame number %3").arg(take->path).arg(tcRate).arg(maxFrame);
+            tcRate = 0;
+        }
         if (tcRate > 0) {
             builder.notes << tr("timecode rate %1 fps from %2").arg(tcRate).arg(take->path);
-            if (maxFrame >= tcRate)
-                throw FileError(path, tr("frame number %1 does not exist at the %2 fps of %3").arg(maxFrame).arg(tcRate).arg(take->path));
         } else {
             tcRate = rateAbove(maxFrame);
             if (tcRate <= 0)
                 throw FileError(path, tr("frame number %1 is above any timecode rate (at most 120 fps)").arg(maxFrame), 0, tcCol + 1);
             const bool spansSecond = timecodes.back().secondOfDay() != timecodes.front().secondOfDay();
-            builder.notes << tr("timecode rate %1 fps inferred from the largest frame number %2 (no take.json)%3")
+            builder.notes << tr("timecode rate %1 fps inferred from the largest frame number %2%3")
                                  .arg(tcRate)
                                  .arg(maxFrame)
                                  .arg(spansSecond ? QString() : tr("; uncertain: the take is shorter than one second"));
+            if (!take)
+                builder.notes.last().append(tr(" (no take.json)"));
         }
         // Seconds since the first row, whole seconds and frames apart so that no precision is
         // lost to the ~50,000 s of time of day; a timecode more than 12 h earlier than the
@@ -241,6 +301,17 @@ Track parseLiveLinkFace(const QByteArray &bytes, const QString &path, const Read
         rate = tcRate / double(step);
         if (step > 1)
             builder.notes << tr("rows step %1 timecode frames: %2 samples/s on a %3 fps timecode").arg(step).arg(rate).arg(tcRate);
+        // The frame log's host clock is exact where the timecode is rounded (and keeps the
+        // phone's dropped frames as gaps): it gives the times when it has one line per row.
+        if (const auto &log = sidecars.frameLog) {
+            if (log->value.size() == ts.size()) {
+                for (size_t i = 0; i < ts.size(); ++i)
+                    ts[i] = double(log->value[i] - log->value[0]) / double(log->timescale);
+                builder.notes << tr("row times from the host clock in %1").arg(log->path);
+            } else {
+                builder.notes << tr("%1 ignored: %2 blend-shape lines for %3 rows").arg(log->path).arg(log->value.size()).arg(ts.size());
+            }
+        }
         if (builder.rows() > 1 && ts.back() > 0)
             builder.notes << tr("measured rate %1 Hz ((N - 1) / span)").arg((builder.rows() - 1) / ts.back(), 0, 'f', 3);
         builder.notes << tr("starts at timecode %1").arg(QString::fromLatin1("%1:%2:%3:%4")

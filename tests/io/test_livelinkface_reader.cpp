@@ -4,6 +4,8 @@
 #include "io_test_support.h"
 #include "test_support.h"
 
+#include <QDir>
+#include <QFile>
 #include <QTest>
 #include <cmath>
 
@@ -82,18 +84,107 @@ private slots:
     void takeJsonGivesTheRate()
     {
         QTemporaryDir dir;
-        // Frames 0..29 at 30 fps; without take.json 29 as the largest frame would infer 30 too,
-        // so use frames that alone would suggest 30 while take.json says 60.
+        // Frames 0..2: alone they suggest 24 fps, take.json says 60 (as the app writes it:
+        // videoTargetFrameRate, no fps).
         QByteArray csv = header() + row("01:00:00:00.000", 0.1f) + row("01:00:00:01.000", 0.2f) + row("01:00:00:02.000", 0.3f);
         const QString path = writeFile(dir, QStringLiteral("cap.csv"), csv);
         QCOMPARE(readTrack(path).nominalRate(), 24.0);  // inferred: largest frame 2 -> 24 fps
-        writeFile(dir, QStringLiteral("take.json"), R"({"fps": 60, "frames": 3})");
+        writeFile(dir, QStringLiteral("take.json"), R"({"videoTargetFrameRate": 60, "frames": 3})");
         const Track t = readTrack(path);
         QCOMPARE(t.nominalRate(), 60.0);
         QCOMPARE(t.timeAt(2), 2.0 / 60.0);
         QVERIFY(t.source().notes.contains(QStringLiteral("take.json")));
-        writeFile(dir, QStringLiteral("take.json"), R"({"frames": 3})");
-        QVERIFY(expectFileError([&] { readTrack(path); }, dir.filePath(QStringLiteral("take.json")), 0, 0, QStringLiteral("fps")));
+    }
+
+    // A sidecar never makes a readable capture unreadable: whatever take.json or frame_log.csv
+    // hold, the CSV reads as without them, and the notes say what was ignored and why.
+    void unusableSidecarsAreIgnoredWithANote_data()
+    {
+        QTest::addColumn<QByteArray>("takeJson");
+        QTest::addColumn<QByteArray>("frameLog");
+        QTest::addColumn<QString>("note");
+        QTest::newRow("no rate (an older app)") << QByteArray(R"({"frames": 3})") << QByteArray() << "no positive 'videoTargetFrameRate'";
+        QTest::newRow("fps, not the app's field") << QByteArray(R"({"fps": 60})") << QByteArray() << "no positive 'videoTargetFrameRate'";
+        QTest::newRow("rate below the frame numbers") << QByteArray(R"({"videoTargetFrameRate": 2})") << QByteArray() << "has no frame number 2";
+        QTest::newRow("negative rate") << QByteArray(R"({"videoTargetFrameRate": -60})") << QByteArray() << "no positive";
+        QTest::newRow("not JSON") << QByteArray("{\"videoTarget") << QByteArray() << "take.json ignored";
+        QTest::newRow("a JSON array") << QByteArray("[60]") << QByteArray() << "take.json ignored";
+        QTest::newRow("frame log: fewer B lines") << QByteArray() << QByteArray("B,0,100,1000,x,0\nB,1,200,1000,x,0\n") << "2 blend-shape lines for 3 rows";
+        QTest::newRow("frame log: index gap") << QByteArray() << QByteArray("B,0,100,1000,x,0\nB,2,200,1000,x,0\n") << "expected blend-shape row index 1";
+        QTest::newRow("frame log: time back") << QByteArray() << QByteArray("B,0,100,1000,x,0\nB,1,50,1000,x,0\n") << "earlier";
+        QTest::newRow("frame log: zero timescale") << QByteArray() << QByteArray("B,0,100,0,x,0\n") << "timescale";
+        QTest::newRow("frame log: text") << QByteArray() << QByteArray("B,zero,100,1000,x,0\n") << "whole number (index)";
+        QTest::newRow("frame log: short line") << QByteArray() << QByteArray("B,0\n") << "at least 4 fields";
+        QTest::newRow("frame log: binary") << QByteArray() << QByteArray("B,0,\0\0\0", 7) << "frame_log.csv ignored";
+    }
+    void unusableSidecarsAreIgnoredWithANote()
+    {
+        QFETCH(QByteArray, takeJson);
+        QFETCH(QByteArray, frameLog);
+        QFETCH(QString, note);
+        QTemporaryDir dir;
+        const QString path = writeFile(dir, QStringLiteral("cap.csv"),
+                                       header() + row("01:00:00:00.000", 0.1f) + row("01:00:00:01.000", 0.2f) + row("01:00:00:02.000", 0.3f));
+        const Track plain = readTrack(path);
+        if (!takeJson.isEmpty())
+            writeFile(dir, QStringLiteral("take.json"), takeJson);
+        if (!frameLog.isEmpty())
+            writeFile(dir, QStringLiteral("frame_log.csv"), frameLog);
+        const Track t = readTrack(path);
+        QCOMPARE(t.timestamps(), plain.timestamps());
+        QCOMPARE(t.nominalRate(), plain.nominalRate());
+        QCOMPARE(t.value(2, 0), plain.value(2, 0));
+        QVERIFY2(t.source().notes.contains(note), qPrintable(t.source().notes));
+    }
+
+    // Take folders in the app's layout (tests/data/live/NOTICE.md): 1.3.2 without a frame log,
+    // 1.4.2 with one whose host clock (59.94 Hz) gives the row times instead of the timecode.
+    void readsTakeFoldersOfTheApp()
+    {
+        const Track old = readTrack(aubs::test::dataPath(QStringLiteral("live/takes/app_1.3.2_MySlate_3/MySlate_3_iPhone.csv")));
+        QCOMPARE(old.sampleCount(), 40);
+        QCOMPARE(old.nominalRate(), 60.0);
+        QVERIFY(old.source().notes.contains(QStringLiteral("timecode rate 60 fps from")));
+        QVERIFY(std::abs(old.timeAt(1) - (8.868 - 7.867) / 60.0) < 1e-9);
+        const Track t = readTrack(aubs::test::dataPath(QStringLiteral("live/takes/app_1.4.2_MySlate_3/MySlate_3_iPhone.csv")));
+        QCOMPARE(t.sampleCount(), 40);
+        QCOMPARE(t.nominalRate(), 60.0);
+        QVERIFY(t.source().notes.contains(QStringLiteral("host clock")));
+        QCOMPARE(t.timeAt(39), 39 * 0.016683333);
+        QCOMPARE(t.values(), old.values());
+        QCOMPARE(t.value(0, 0), 0.0491091609f);
+    }
+
+    // The real captures of ../shared in a folder as the app leaves them (take.json, frame_log.csv
+    // beside the CSV): every one reads, with the take's rate and the log's times.
+    void readsRealCapturesInAnAppTakeFolder_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::newRow("MySlate_3") << "MySlate_3_Jason_Millers_iPhone.csv";
+        QTest::newRow("alex_rom_3") << "alex_rom_3.csv";
+        QTest::newRow("S07-001") << "S07-001.csv";
+    }
+    void readsRealCapturesInAnAppTakeFolder()
+    {
+        QFETCH(QString, file);
+        AUBS_REQUIRE_SHARED(shared, "data/real/livelinkface");
+        const QString real = QDir(shared).filePath(file);
+        const Track alone = readTrack(real);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(file);
+        QVERIFY(QFile::copy(real, path));
+        writeFile(dir, QStringLiteral("take.json"), R"J({"version": 1, "appVersion": "v1.4.2 (build 134)", "videoTargetFrameRate": 60})J");
+        QByteArray log;
+        for (int i = 0; i < alone.sampleCount(); ++i)
+            log += "B," + QByteArray::number(i) + ',' + QByteArray::number(qint64(1000000000) + qint64(std::llround(alone.timeAt(i) * 1e9))) +
+                   ",1000000000,00:00:00:00.000,0\n";
+        writeFile(dir, QStringLiteral("frame_log.csv"), log);
+        const Track t = readTrack(path);
+        QCOMPARE(t.sampleCount(), alone.sampleCount());
+        QCOMPARE(t.nominalRate(), alone.nominalRate());
+        QVERIFY(t.source().notes.contains(QStringLiteral("host clock")));
+        for (int i = 0; i < t.sampleCount(); ++i)
+            QVERIFY(std::abs(t.timeAt(i) - alone.timeAt(i)) < 1e-9);
     }
 
     void countZeroRowsAreInvalidNotDropped()
