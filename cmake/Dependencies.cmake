@@ -1,7 +1,7 @@
 # Every third-party package the project uses, found once, here. All come from Debian 12
 # (scripts/install-deps.sh installs them).
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Network Test)
 if(AUBS_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport LinguistTools)
   # Debian's Qt 6 build of QCustomPlot (libqcustomplot-dev).

@@ -16,6 +16,6 @@ endfunction()
 
 foreach(target fuzz_openface fuzz_livelinkface fuzz_plain_csv fuzz_npy fuzz_mediapipe_csv
                fuzz_mediapipe_json fuzz_audio2face_json fuzz_format_detect fuzz_eaf fuzz_project
-               fuzz_pth fuzz_gltf)
+               fuzz_pth fuzz_gltf fuzz_livelink_packet)
   aubs_add_fuzzer(${target})
 endforeach()

@@ -8,6 +8,7 @@
 #include "core/io/blendshape_table_reader.h"
 #include "core/io/emotalk_npy_reader.h"
 #include "core/io/json_blendshape_readers.h"
+#include "core/live/raw_capture.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -37,6 +38,7 @@ constexpr std::array kFormatNames{
     FormatName{Format::Audio2FaceJson, "audio2face-json"},
     FormatName{Format::Video, "video"},
     FormatName{Format::TimecodeTable, "timecode-table"},
+    FormatName{Format::LiveLinkCapture, "livelink-capture"},
 };
 
 bool hasVideoExtension(const QString &path)
@@ -134,6 +136,8 @@ Format detectFormatFromBytes(const QByteArray &head, const QString &path)
         return Format::EmoTalkNpy;
     if (hasVideoSignature(head))
         return Format::Video;
+    if (live::looksLikeRawCapture(head))
+        return Format::LiveLinkCapture;
     qsizetype i = head.startsWith("\xEF\xBB\xBF") ? 3 : 0;
     while (i < head.size() && (head[i] == ' ' || head[i] == '\n' || head[i] == '\r' || head[i] == '\t'))
         ++i;
@@ -173,13 +177,15 @@ Track parseTrack(const QByteArray &bytes, const QString &path, Format format, co
         return parseMediaPipeJson(bytes, path, options);
     case Format::Audio2FaceJson:
         return parseAudio2FaceJson(bytes, path, options);
+    case Format::LiveLinkCapture:
+        return live::parseRawCapture(bytes, path, options);
     case Format::Video:
         throw FileError(path, tr("a video, not a track (probe it with probeVideo)"));
     case Format::TimecodeTable:
         throw FileError(path, tr("a timecode table (Filename, Timecode), not a track"));
     case Format::Unknown:
         throw FileError(path, tr("unrecognised format: expected an OpenFace, Live Link Face, blend-shape CSV, "
-                                 "EmoTalk .npy, MediaPipe or Audio2Face file"));
+                                 "EmoTalk .npy, MediaPipe or Audio2Face file, or a raw Live Link Face capture"));
     }
     throw FileError(path, tr("unknown format"));
 }

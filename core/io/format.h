@@ -21,10 +21,11 @@ enum class Format {
     Audio2FaceJson,    // NVIDIA Audio2Face blend-shape export
     Video,             // anything OpenCV/FFmpeg decodes: mp4, mkv, avi, wmv, mov
     TimecodeTable,     // Filename,Timecode table of sync points (Live Link Face tc.csv): not a track
+    LiveLinkCapture,   // raw capture of Live Link Face's UDP stream (core/live/raw_capture.h)
 };
 
 // Stable id used in JSON and --format: "openface", "livelinkface", "plain", "emotalk-npy",
-// "mediapipe-csv", "mediapipe-json", "audio2face-json", "video", "timecode-table", "unknown".
+// "mediapipe-csv", "mediapipe-json", "audio2face-json", "video", "timecode-table", "livelink-capture", "unknown".
 QString formatId(Format f);
 std::optional<Format> formatFromId(const QString &id);
 bool isTrackFormat(Format f);  // everything but Video, TimecodeTable and Unknown

@@ -1,0 +1,7 @@
+# live/: Live Link Face's network stream (packets, the UDP receiver), raw captures and takes.
+target_link_libraries(aubs_core PUBLIC Qt6::Network)
+target_sources(aubs_core PRIVATE
+  livelink_packet.cpp
+  frame_sequence.cpp
+  livelink_receiver.cpp
+  raw_capture.cpp)
