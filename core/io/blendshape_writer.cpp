@@ -134,4 +134,22 @@ QStringList writePaperCsv(const Track &track, const QString &path)
     return warnings;
 }
 
+QByteArray liveLinkFaceHeader()
+{
+    QByteArray out = "Timecode,BlendShapeCount,";
+    appendHeader(out, canonicalBlendShapeOrder());
+    return out;
+}
+
+void appendLiveLinkFaceRow(QByteArray &out, const QString &timecode, const float *values)
+{
+    const qsizetype n = canonicalBlendShapeOrder().size();
+    out += timecode.toLatin1() + ',' + QByteArray::number(n);
+    for (qsizetype i = 0; i < n; ++i) {
+        out += ',';
+        appendFloat(out, values[i]);
+    }
+    out += '\n';
+}
+
 }  // namespace aubs

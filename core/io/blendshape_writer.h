@@ -24,4 +24,10 @@ QStringList writeLiveLinkFaceCsv(const Track &track, const QString &path);
 // (the layout cannot mark invalid samples).
 QStringList writePaperCsv(const Track &track, const QString &path);
 
+// For a writer that appends rows as they come (a take being recorded, core/live/take_writer.h):
+// the Live Link Face header line, and one data row with values in canonicalBlendShapeOrder()
+// (61 floats; NaN written as an empty cell), formatted as writeLiveLinkFaceCsv formats them.
+QByteArray liveLinkFaceHeader();
+void appendLiveLinkFaceRow(QByteArray &out, const QString &timecode, const float *values);
+
 }  // namespace aubs

@@ -4,4 +4,6 @@ target_sources(aubs_core PRIVATE
   livelink_packet.cpp
   frame_sequence.cpp
   livelink_receiver.cpp
-  raw_capture.cpp)
+  raw_capture.cpp
+  take_writer.cpp
+  take_recorder.cpp)
