@@ -6,4 +6,5 @@ target_sources(aubs_core PRIVATE
   livelink_receiver.cpp
   raw_capture.cpp
   take_writer.cpp
-  take_recorder.cpp)
+  take_recorder.cpp
+  capture_sender.cpp)

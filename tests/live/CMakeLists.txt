@@ -2,3 +2,10 @@
 foreach(t livelink_packet frame_sequence livelink_receiver raw_capture take_writer)
   aubs_add_test(test_${t} test_${t}.cpp)
 endforeach()
+
+# The command line as users run it (the aubs binary, through QProcess).
+if(TARGET aubs)
+  aubs_add_test(test_cli_live test_cli_live.cpp)
+  target_compile_definitions(test_cli_live PRIVATE AUBS_CLI="$<TARGET_FILE:aubs>")
+  add_dependencies(test_cli_live aubs)
+endif()
