@@ -7,4 +7,6 @@ target_sources(aubs_core PRIVATE
   raw_capture.cpp
   take_writer.cpp
   take_recorder.cpp
-  capture_sender.cpp)
+  capture_sender.cpp
+  webcam_recorder.cpp
+  take_project.cpp)

@@ -64,7 +64,8 @@ TrackRole defaultRole(Format f)
 {
     switch (f) {
     case Format::OpenFace: return TrackRole::AuInput;
-    case Format::LiveLinkFace: return TrackRole::GroundTruth;
+    case Format::LiveLinkFace:
+    case Format::LiveLinkCapture: return TrackRole::GroundTruth;
     case Format::Video: return TrackRole::Video;
     default: return TrackRole::Prediction;
     }

@@ -6,6 +6,7 @@
 #include "widgets/curves/channel_list.h"
 #include "widgets/dataset/dataset_panel.h"
 #include "widgets/infer/model_panel.h"
+#include "widgets/live/live_panel.h"
 #include "widgets/metrics/metrics_panel.h"
 #include "widgets/curves/curves_widget.h"
 #include "widgets/timeline/timeline_widget.h"
@@ -30,6 +31,7 @@ const std::vector<PanelSpec> &panelSpecs()
         panel<LagPanel>("lag", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Lag"), Qt::RightDockWidgetArea, "curves"),
         panel<MetricsPanel>("metrics", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Metrics"), Qt::LeftDockWidgetArea, "channels"),
         panel<DatasetPanel>("dataset", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Dataset"), Qt::RightDockWidgetArea, "curves"),
+        panel<LivePanel>("live", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Live"), Qt::LeftDockWidgetArea, "channels"),
     };
     return specs;
 }

@@ -9,7 +9,9 @@
 #include "core/live/capture_sender.h"
 #include "core/live/host_clock.h"
 #include "core/live/livelink_receiver.h"
+#include "core/live/take_project.h"
 #include "core/live/take_recorder.h"
+#include "core/live/webcam_recorder.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -141,6 +143,8 @@ int record(const QStringList &args)
     parser.addOption({QStringLiteral("duration"), tr("Seconds to record (at most 86400)."), QStringLiteral("s")});
     parser.addOption({QStringLiteral("out"), tr("Take folder to create (one folder per phone inside)."), QStringLiteral("dir")});
     parser.addOption({QStringLiteral("slate"), tr("Slate name of the take (default aubs)."), QStringLiteral("name"), QStringLiteral("aubs")});
+    parser.addOption({QStringLiteral("camera"), tr("Also record this camera (a V4L2 device such as /dev/video0, or a video file as a stand-in)."),
+                      QStringLiteral("source")});
     cli::parseOrExit(parser, QStringLiteral("live record"),
                      tr("Receives Live Link Face's stream for a while and writes what arrives as a take folder in\n"
                         "the app's layout (CSV, frame_log.csv with the host clock, take.json) per phone."),
@@ -165,6 +169,16 @@ int record(const QStringList &args)
         cli::printError(tr("aubs live record: subject %1 from %2").arg(receiver.subjects()[size_t(s)].name, receiver.subjects()[size_t(s)].from.toString()));
     });
     recorder.start(out, parser.value(QStringLiteral("slate")));
+    std::unique_ptr<WebcamRecorder> camera;
+    if (parser.isSet(QStringLiteral("camera"))) {
+        try {
+            camera = std::make_unique<WebcamRecorder>(parser.value(QStringLiteral("camera")), QDir(out).filePath(QStringLiteral("camera")));
+        } catch (const FileError &) {
+            QDir().rmdir(out);  // created just now and still empty
+            throw;
+        }
+        camera->start();
+    }
     cli::printError(tr("aubs live record: listening on %1 port %2 for %3 s").arg(address.toString()).arg(receiver.port()).arg(duration));
 
     // A phone that stops sending is reported once per silence.
@@ -186,13 +200,29 @@ int record(const QStringList &args)
     loop.exec();
     receiver.readPending();
     receiver.close();
-    const QStringList problems = recorder.stop();
+    QStringList problems = recorder.stop();
+    QString video, stamps;
+    if (camera) {
+        if (const QString m = camera->stop(); !m.isEmpty())
+            cli::printError(QStringLiteral("aubs live record: %1").arg(m));
+        cli::printLine(tr("camera: %1 frames").arg(camera->frames()));
+        if (camera->frames() > 0) {
+            video = camera->videoPath();
+            stamps = camera->timestampsPath();
+        }
+    }
     printSummary(receiver, recorder);
     if (recorder.subjectDirs().isEmpty()) {
-        QDir().rmdir(out);  // only if empty: the folder this command created
+        QDir().rmdir(out);  // only if empty (the camera's video, if any, is kept)
         throw FileError(QStringLiteral("%1:%2").arg(address.toString()).arg(receiver.port()),
-                        tr("no Live Link Face sample arrived in %1 s: nothing recorded").arg(duration));
+                        video.isEmpty() ? tr("no Live Link Face sample arrived in %1 s: nothing recorded").arg(duration)
+                                        : tr("no Live Link Face sample arrived in %1 s: only the camera's video was recorded (%2)")
+                                              .arg(duration)
+                                              .arg(QDir::toNativeSeparators(video)));
     }
+    QString project;
+    (void)writeTakeProject(out, recorder.subjectDirs(), video, stamps, &project);
+    cli::printLine(tr("project: %1").arg(QDir::toNativeSeparators(project)));
     return problems.isEmpty() ? cli::kExitOk : cli::kExitFailure;
 }
 

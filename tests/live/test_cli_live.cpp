@@ -4,6 +4,7 @@
 
 #include "cli_support.h"
 #include "core/io/format.h"
+#include "core/project/project.h"
 #include "core/live/take_writer.h"
 #include "io/io_test_support.h"
 #include "test_support.h"
@@ -14,6 +15,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUdpSocket>
+#include <cmath>
 
 using namespace aubs;
 using aubs::test::runAubs;
@@ -43,7 +45,8 @@ private slots:
         QProcess recorder;
         recorder.start(QStringLiteral(AUBS_CLI), {QStringLiteral("live"), QStringLiteral("record"), QStringLiteral("--address"),
                                                   QStringLiteral("127.0.0.1"), QStringLiteral("--port"), QStringLiteral("0"),
-                                                  QStringLiteral("--duration"), QStringLiteral("8"), QStringLiteral("--out"), out});
+                                                  QStringLiteral("--duration"), QStringLiteral("8"), QStringLiteral("--out"), out,
+                                                  QStringLiteral("--camera"), aubs::test::dataPath(QStringLiteral("real/video/single_face.mp4"))});
         QByteArray err;
         QRegularExpressionMatch m;
         QVERIFY(QTest::qWaitFor([&] {
@@ -81,6 +84,19 @@ private slots:
         QVERIFY(take.source().notes.contains(QStringLiteral("host clock")));
         for (int i = 1; i < 180; ++i)
             QVERIFY(take.timeAt(i) >= take.timeAt(i - 1));
+        // The take's project: the phone's take and the camera's video (the stand-in file, 72
+        // frames), aligned on the host clock.
+        QVERIFY2(summary.contains("camera: 72 frames"), summary.constData());
+        const LoadedProject project = loadProject(QDir(out).filePath(QStringLiteral("take.aubs")));
+        QCOMPARE(project.missing.size(), size_t(0));
+        QCOMPARE(project.project.recording.tracks.size(), size_t(2));
+        QCOMPARE(project.project.recording.tracks[0].role, TrackRole::GroundTruth);
+        QCOMPARE(project.project.recording.tracks[0].track->sampleCount(), 180);
+        const RecordingTrack &video = project.project.recording.tracks[1];
+        QCOMPARE(video.role, TrackRole::Video);
+        QCOMPARE(video.video->frameCount, 72);
+        QVERIFY(std::isfinite(video.offsetSeconds));
+        QVERIFY(video.offsetSeconds < 0);  // the camera ran before the first packet came
         // The capture itself opens like any file.
         const auto inspect = runAubs({QStringLiteral("inspect"), capture});
         QVERIFY2(inspect.exitCode == 0, inspect.err.constData());
@@ -100,6 +116,7 @@ private slots:
         QTest::newRow("record: no --out") << QStringList{QStringLiteral("record"), QStringLiteral("--duration"), QStringLiteral("1")} << "--out";
         QTest::newRow("record: duration inf") << QStringList{QStringLiteral("record"), QStringLiteral("--duration"), QStringLiteral("inf"), QStringLiteral("--out"), QStringLiteral("x")} << "at most 86400";
         QTest::newRow("record: duration -1") << QStringList{QStringLiteral("record"), QStringLiteral("--duration"), QStringLiteral("-1"), QStringLiteral("--out"), QStringLiteral("x")} << "positive";
+        QTest::newRow("record: no camera") << QStringList{QStringLiteral("record"), QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--duration"), QStringLiteral("1"), QStringLiteral("--out"), QDir::tempPath() + QStringLiteral("/aubs-no-camera-take"), QStringLiteral("--camera"), QStringLiteral("/dev/video-none")} << "cannot open the camera";
         QTest::newRow("unknown action") << QStringList{QStringLiteral("play")} << "expected 'send' or 'record'";
     }
     void badInputExitsTwoWithTheReason()

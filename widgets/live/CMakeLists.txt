@@ -1,0 +1,1 @@
+target_sources(aubs_widgets PRIVATE live_panel.cpp)
