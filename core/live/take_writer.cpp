@@ -236,4 +236,26 @@ QStringList recoverTake(const QString &dir)
     return notes;
 }
 
+QStringList recoverUnfinishedTakes(const QString &root)
+{
+    QStringList report;
+    const auto visit = [&](const QString &dir) {
+        if (!takeInProgress(dir))
+            return;
+        try {
+            report << tr("%1: %2").arg(QDir::toNativeSeparators(dir), recoverTake(dir).join(QLatin1String("; ")));
+        } catch (const FileError &e) {
+            report << tr("%1: not recovered: %2").arg(QDir::toNativeSeparators(dir), e.toString());
+        }
+    };
+    const QDir r(root);
+    for (const QString &take : r.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+        const QDir t(r.filePath(take));
+        visit(t.path());
+        for (const QString &subject : t.entryList(QDir::Dirs | QDir::NoDotAndDotDot))
+            visit(t.filePath(subject));
+    }
+    return report;
+}
+
 }  // namespace aubs::live

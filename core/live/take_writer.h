@@ -73,4 +73,9 @@ bool takeInProgress(const QString &dir);
 // line each. Throws FileError when the folder is not a take of ours.
 QStringList recoverTake(const QString &dir);
 
+// recoverTake() on every unfinished take in root's folders and their subfolders (a take's
+// folder and its phones' folders): what the studio does on start for its takes folder. Returns
+// one line per take recovered or not recoverable (with the reason).
+QStringList recoverUnfinishedTakes(const QString &root);
+
 }  // namespace aubs::live

@@ -104,7 +104,7 @@ private slots:
     {
         const std::vector<Sample> samples = captureSamples();
         QTemporaryDir tmp;
-        const QString dir = tmp.filePath(QStringLiteral("take"));
+        const QString dir = tmp.filePath(QStringLiteral("take/phone"));
         int ready[2];
         QCOMPARE(pipe(ready), 0);
         const pid_t child = fork();
@@ -129,13 +129,10 @@ private slots:
         ::close(ready[0]);
         ::close(ready[1]);
         QVERIFY(takeInProgress(dir));
-        QStringList notes;
-        try {
-            notes = recoverTake(dir);
-        } catch (const FileError &e) {
-            QFAIL(qPrintable(e.toString()));
-        }
-        QVERIFY2(notes.last().contains(QStringLiteral("take recovered")), qPrintable(notes.join(QLatin1Char('\n'))));
+        // What the studio does on its next start: every unfinished take under its takes folder.
+        const QStringList notes = recoverUnfinishedTakes(tmp.path());
+        QCOMPARE(notes.size(), 1);
+        QVERIFY2(notes[0].contains(QStringLiteral("take recovered")), qPrintable(notes.join(QLatin1Char('\n'))));
         QVERIFY(!takeInProgress(dir));
         Track t;
         try {

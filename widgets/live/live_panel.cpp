@@ -27,6 +27,13 @@
 
 namespace aubs {
 
+namespace {
+QString defaultTakesFolder()
+{
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)).filePath(QStringLiteral("aubs-takes"));
+}
+}  // namespace
+
 LivePanel::LivePanel(Session &session, QWidget *parent)
     : QWidget(parent), m_session(session), m_receiver(std::make_unique<live::Receiver>()),
       m_recorder(std::make_unique<live::TakeRecorder>(m_receiver.get()))
@@ -81,6 +88,9 @@ LivePanel::LivePanel(Session &session, QWidget *parent)
     connect(m_refreshTimer, &QTimer::timeout, this, &LivePanel::refresh);
     m_refreshTimer->start(250);
     refresh();
+    // A take the studio was killed during: completed now, on the next start (docs/live.md).
+    for (const QString &line : live::recoverUnfinishedTakes(defaultTakesFolder()))
+        say(tr("unfinished take recovered: %1").arg(line));
 }
 
 LivePanel::~LivePanel()
@@ -127,8 +137,7 @@ void LivePanel::startRecording()
 {
     QString dir = m_takeDir->text().trimmed();
     if (dir.isEmpty())
-        dir = QDir(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
-                  .filePath(QStringLiteral("aubs-takes/take-") + QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
+        dir = QDir(defaultTakesFolder()).filePath(QStringLiteral("take-") + QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
     try {
         m_recorder->start(dir);
         if (!m_camera->text().trimmed().isEmpty()) {
