@@ -3,7 +3,7 @@
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Network Test)
 if(AUBS_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport LinguistTools)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport LinguistTools Multimedia)
   # Debian's Qt 6 build of QCustomPlot (libqcustomplot-dev).
   find_package(QCustomPlotQt6 REQUIRED)
 endif()

@@ -12,9 +12,10 @@ BUILD_PACKAGES=(
   libvtk9-dev libopencv-dev libeigen3-dev libtinygltf-dev nlohmann-json3-dev libminizip-dev zlib1g-dev
   libgl1-mesa-dri
   qt6-qpa-plugins
+  qt6-multimedia-dev
 )
 # For tests and screenshots in a virtual X display.
-TEST_PACKAGES=(xvfb xauth)
+TEST_PACKAGES=(xvfb xauth pulseaudio pulseaudio-utils)
 
 wanted=("${BUILD_PACKAGES[@]}")
 if [[ "${1:-}" == "--with-test-tools" ]]; then

@@ -13,4 +13,5 @@ endif()
 # The Live panel (widgets/live), driven as a user would.
 if(TARGET aubs_widgets)
   aubs_add_test(test_live_panel test_live_panel.cpp LIBS aubs_widgets)
+  aubs_add_test(test_microphone_recorder test_microphone_recorder.cpp LIBS aubs_widgets)
 endif()

@@ -4,8 +4,11 @@
 #include "core/live/livelink_packet.h"
 #include "live_test_support.h"
 #include "widgets/live/live_panel.h"
+#include "sound_server.h"
+#include "test_support.h"
 #include "widgets/session/session.h"
 
+#include <QCheckBox>
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QPushButton>
@@ -14,6 +17,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUdpSocket>
+#include <QtEndian>
 
 using namespace aubs;
 using aubs::test::phonePacket;
@@ -58,6 +62,35 @@ private slots:
                  phonePacket(1029).values[0]);
         QVERIFY2(log->toPlainText().contains(QStringLiteral("take added to the session")), qPrintable(log->toPlainText()));
         QVERIFY2(QFileInfo::exists(tmp.filePath(QStringLiteral("take/take.aubs"))), qPrintable(log->toPlainText()));
+    }
+
+    // The microphone (a private PulseAudio's null source) recorded beside the take.
+    void recordsTheMicrophoneBesideTheTake()
+    {
+        aubs::test::SoundServer server;
+        if (!server.start())
+            AUBS_SKIP_UNLESS_CI(server.error());
+        Session session;
+        LivePanel panel(session);
+        auto edits = panel.findChildren<QLineEdit *>(QString(), Qt::FindDirectChildrenOnly);
+        edits[0]->setText(QStringLiteral("127.0.0.1"));
+        QTemporaryDir tmp;
+        edits[1]->setText(tmp.filePath(QStringLiteral("take")));
+        panel.findChild<QSpinBox *>()->setValue(0);
+        panel.findChild<QCheckBox *>()->setChecked(true);
+        const auto buttons = panel.findChildren<QPushButton *>(QString(), Qt::FindDirectChildrenOnly);
+        buttons[0]->click();
+        buttons[1]->click();  // Record
+        const QString wav = tmp.filePath(QStringLiteral("take/audio/audio.wav"));
+        QVERIFY(QTest::qWaitFor([&] { return QFileInfo(wav).size() > 44 + 4800; }, 30000));  // 50 ms of audio arrived
+        buttons[1]->click();  // Stop: no phone sent anything, the audio stays
+        auto *log = panel.findChild<QPlainTextEdit *>();
+        QVERIFY2(log->toPlainText().contains(QStringLiteral("audio: ")), qPrintable(log->toPlainText()));
+        QVERIFY(log->toPlainText().contains(QStringLiteral("no sample arrived")));
+        QFile f(wav);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray head = f.read(44);
+        QCOMPARE(qint64(qFromLittleEndian<quint32>(head.constData() + 40)), f.size() - 44);
     }
 };
 

@@ -1,1 +1,2 @@
-target_sources(aubs_widgets PRIVATE live_panel.cpp)
+target_sources(aubs_widgets PRIVATE live_panel.cpp microphone_recorder.cpp)
+target_link_libraries(aubs_widgets PUBLIC Qt6::Multimedia)

@@ -7,8 +7,10 @@
 #include "core/live/livelink_receiver.h"
 #include "core/live/take_recorder.h"
 #include "core/live/webcam_recorder.h"
+#include "widgets/live/microphone_recorder.h"
 #include "widgets/session/session.h"
 
+#include <QCheckBox>
 #include <QDateTime>
 #include <QDir>
 #include <QFile>
@@ -48,6 +50,7 @@ LivePanel::LivePanel(Session &session, QWidget *parent)
     m_takeDir->setPlaceholderText(tr("take folder (created; default: a new folder in Documents/aubs-takes)"));
     m_camera = new QLineEdit(this);
     m_camera->setPlaceholderText(tr("camera: /dev/video0, a video file as a stand-in, or empty for none"));
+    m_useMicrophone = new QCheckBox(tr("Record the microphone (the default audio input)"), this);
     m_record = new QPushButton(tr("Record"), this);
     m_record->setEnabled(false);
     m_subjects = new QTableWidget(0, 7, this);
@@ -71,6 +74,7 @@ LivePanel::LivePanel(Session &session, QWidget *parent)
     take->addWidget(m_record);
     form->addRow(tr("Take"), take);
     form->addRow(tr("Camera"), m_camera);
+    form->addRow(tr("Audio"), m_useMicrophone);
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(m_subjects, 2);
@@ -148,6 +152,20 @@ void LivePanel::startRecording()
                 say(tr("recording without the camera: %1").arg(e.toString()));  // each device is optional
             }
         }
+        if (m_useMicrophone->isChecked()) {
+            QString error;
+            try {
+                m_microphone = std::make_unique<MicrophoneRecorder>(QDir(dir).filePath(QStringLiteral("audio")));
+                connect(m_microphone.get(), &MicrophoneRecorder::message, this, &LivePanel::say);
+                if (!m_microphone->start(&error)) {
+                    say(tr("recording without the microphone: %1").arg(error));  // each device is optional
+                    m_microphone.reset();
+                }
+            } catch (const FileError &e) {
+                say(tr("recording without the microphone: %1").arg(e.toString()));
+                m_microphone.reset();
+            }
+        }
         say(tr("recording into %1").arg(QDir::toNativeSeparators(dir)));
     } catch (const FileError &e) {
         say(e.toString());
@@ -167,6 +185,12 @@ void LivePanel::stopRecording()
             stamps = m_webcam->timestampsPath();
         }
         m_webcam.reset();
+    }
+    if (m_microphone) {
+        m_microphone->stop();
+        say(tr("audio: %1 s in %2").arg(double(m_microphone->frames()) / m_microphone->format().sampleRate(), 0, 'f', 1)
+                .arg(QDir::toNativeSeparators(m_microphone->wavPath())));
+        m_microphone.reset();
     }
     if (m_recorder->subjectDirs().isEmpty()) {
         say(tr("take stopped: no sample arrived"));

@@ -7,6 +7,7 @@
 #include <QWidget>
 #include <memory>
 
+class QCheckBox;
 class QLabel;
 class QLineEdit;
 class QPlainTextEdit;
@@ -16,6 +17,7 @@ class QTableWidget;
 class QTimer;
 
 namespace aubs {
+class MicrophoneRecorder;
 class Session;
 namespace live {
 class Receiver;
@@ -41,7 +43,9 @@ private:
     std::unique_ptr<live::Receiver> m_receiver;
     std::unique_ptr<live::TakeRecorder> m_recorder;
     std::unique_ptr<live::WebcamRecorder> m_webcam;
+    std::unique_ptr<MicrophoneRecorder> m_microphone;
     QLineEdit *m_address, *m_takeDir, *m_camera;
+    QCheckBox *m_useMicrophone;
     QSpinBox *m_port;
     QPushButton *m_listen, *m_record;
     QTableWidget *m_subjects;
