@@ -50,7 +50,8 @@ LivePanel::LivePanel(Session &session, QWidget *parent)
     m_takeDir->setPlaceholderText(tr("take folder (created; default: a new folder in Documents/aubs-takes)"));
     m_camera = new QLineEdit(this);
     m_camera->setPlaceholderText(tr("camera: /dev/video0, a video file as a stand-in, or empty for none"));
-    m_useMicrophone = new QCheckBox(tr("Record the microphone (the default audio input)"), this);
+    m_useMicrophone = new QCheckBox(tr("microphone"), this);
+    m_useMicrophone->setToolTip(tr("Record the default audio input beside the take."));
     m_record = new QPushButton(tr("Record"), this);
     m_record->setEnabled(false);
     m_subjects = new QTableWidget(0, 7, this);
