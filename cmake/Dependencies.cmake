@@ -1,10 +1,11 @@
 # Every third-party package the project uses, found once, here. All come from Debian 12
 # (scripts/install-deps.sh installs them).
 
-# LinguistTools (lupdate, lrelease) in every build: the command line is translated too.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Test LinguistTools)
+# LinguistTools (lupdate, lrelease) in every build: the command line is translated too. Network:
+# core/live receives Live Link Face's UDP stream.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Network Test LinguistTools)
 if(AUBS_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport Multimedia)
   # Debian's Qt 6 build of QCustomPlot (libqcustomplot-dev).
   find_package(QCustomPlotQt6 REQUIRED)
 endif()

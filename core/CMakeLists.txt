@@ -11,6 +11,7 @@
 #   render/     offscreen VTK rendering: its own library (aubs_render), not in the headless build
 #   report/     comparison reports
 #   project/    project files (.aubs) and crash recovery
+#   live/       Live Link Face network stream, raw captures, recorded takes
 #   annotation/ tiers, FACS vocabularies, ELAN .eaf, agreement
 #   i18n/       the translators and compiled catalogues: its own library (aubs_i18n); .ts in translations/
 add_library(aubs_core STATIC)
@@ -19,7 +20,7 @@ target_link_libraries(aubs_core PUBLIC Qt6::Core Qt6::Concurrent Eigen3::Eigen $
 target_compile_definitions(aubs_core PUBLIC AUBS_VERSION="${PROJECT_VERSION}")
 set_target_properties(aubs_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-aubs_add_areas(model io video align metrics infer train avatar report project annotation i18n)
+aubs_add_areas(model io video align metrics infer train avatar report project annotation live i18n)
 # render/ draws with VTK through X11: the headless build (AUBS_BUILD_GUI=OFF) has neither.
 if(AUBS_BUILD_GUI)
   aubs_add_areas(render)

@@ -16,11 +16,15 @@ BUILD_PACKAGES=(
   fonts-noto-cjk
   # Qt's own strings (--help's "Usage:", dialog buttons) in the interface language.
   qt6-translations-l10n
+  # Qt Multimedia: the microphone and audio playback.
+  qt6-multimedia-dev
   # The aubs Python module (python/).
   python3-dev pybind11-dev python3-numpy
 )
 # For tests and screenshots in a virtual X display.
 TEST_PACKAGES=(xvfb xauth)
+# A private PulseAudio the sound tests start themselves (tests/sound_server.h).
+TEST_PACKAGES+=(pulseaudio pulseaudio-utils)
 # tests/cluster: a real single-node Slurm started by test_slurm.
 TEST_PACKAGES+=(slurm-wlm munge)
 # python/tests: the module against SciPy and pandas.
