@@ -9,6 +9,7 @@
 #include "widgets/metrics/metrics_panel.h"
 #include "widgets/curves/curves_widget.h"
 #include "widgets/timeline/timeline_widget.h"
+#include "widgets/train/training_panel.h"
 #include "widgets/video/video_widget.h"
 
 #include <QCoreApplication>
@@ -30,6 +31,7 @@ const std::vector<PanelSpec> &panelSpecs()
         panel<LagPanel>("lag", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Lag"), Qt::RightDockWidgetArea, "curves"),
         panel<MetricsPanel>("metrics", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Metrics"), Qt::LeftDockWidgetArea, "channels"),
         panel<DatasetPanel>("dataset", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Dataset"), Qt::RightDockWidgetArea, "curves"),
+        panel<TrainingPanel>("training", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Training"), Qt::RightDockWidgetArea, "curves"),
     };
     return specs;
 }

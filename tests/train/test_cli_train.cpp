@@ -28,30 +28,6 @@ using namespace aubs;
 
 namespace {
 
-// 50 recordings (5 participants x 2 volumes x 5 scripts) of 80-160 frames: smooth AU-like
-// signals in [0, 1], and the teacher's outputs for them.
-void writeTeacherData(const QDir &dir)
-{
-    infer::GruWeights teacher = train::initialWeights(17, 12, 52, 0.3, 7);
-    teacher.linearBias.array() += 0.1f;  // most shapes active, as real blend shapes are
-    const infer::GruNetwork network(QStringLiteral("GRUNetPack"), teacher, true);
-    QRandomGenerator rng(11);
-    for (int p = 0; p < 5; ++p)
-        for (const char *volume : {"high", "low"})
-            for (int s = 0; s < 5; ++s) {
-                const int frames = 80 + int(rng.bounded(81));
-                infer::FrameMatrix input(17, frames);
-                for (int c = 0; c < 17; ++c) {
-                    const double f = 0.01 + 0.05 * rng.generateDouble(), phase = 6.283 * rng.generateDouble();
-                    const double amplitude = 0.5 * rng.generateDouble();
-                    for (int t = 0; t < frames; ++t)
-                        input(c, t) = float(std::clamp(0.3 + amplitude * std::sin(6.283 * f * t + phase), 0.0, 1.0));
-                }
-                const QString key = QStringLiteral("p%1!%2!vowel_%3").arg(p).arg(QLatin1String(volume)).arg(s);
-                test::writePairFiles(dir, key, input, network.predictOne(input));
-            }
-}
-
 QStringList trainArgs(const QString &pairs, const QString &out, int epochs)
 {
     return {QStringLiteral("train"), QStringLiteral("--pairs"), pairs, QStringLiteral("--out"), out,
@@ -82,7 +58,7 @@ private slots:
     {
         QVERIFY(m_tmp.isValid());
         m_pairs = m_tmp.filePath(QStringLiteral("pairs"));
-        writeTeacherData(QDir(m_pairs));
+        test::writeTeacherData(QDir(m_pairs));
     }
 
     void learnsTheTeacher()

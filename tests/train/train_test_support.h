@@ -1,11 +1,15 @@
 #pragma once
 // What the training tests share: the paper-shaped keys of a data set, writing a small file.
 
-#include "core/infer/network.h"
+#include "core/infer/gru_network.h"
+#include "core/train/gru_trainer.h"
 #include "core/model/vocabulary.h"
 
 #include <QDir>
 #include <QFile>
+#include <QRandomGenerator>
+#include <algorithm>
+#include <cmath>
 #include <QString>
 #include <QStringList>
 #include <QTest>
@@ -62,6 +66,30 @@ inline void writePairFiles(const QDir &dir, const QString &key, const infer::Fra
     };
     writeFile(dir.filePath(QStringLiteral("au/") + key + QStringLiteral(".csv")), text(vocab::openFaceIntensityAus(), input));
     writeFile(dir.filePath(QStringLiteral("ground_truth/") + key + QStringLiteral(".csv")), text(shapes, target));
+}
+
+// 50 recordings (5 participants x 2 volumes x 5 scripts) of 80-160 frames: smooth AU-like
+// signals in [0, 1], and the teacher's outputs for them.
+inline void writeTeacherData(const QDir &dir)
+{
+    infer::GruWeights teacher = train::initialWeights(17, 12, 52, 0.3, 7);
+    teacher.linearBias.array() += 0.1f;  // most shapes active, as real blend shapes are
+    const infer::GruNetwork network(QStringLiteral("GRUNetPack"), teacher, true);
+    QRandomGenerator rng(11);
+    for (int p = 0; p < 5; ++p)
+        for (const char *volume : {"high", "low"})
+            for (int s = 0; s < 5; ++s) {
+                const int frames = 80 + int(rng.bounded(81));
+                infer::FrameMatrix input(17, frames);
+                for (int c = 0; c < 17; ++c) {
+                    const double f = 0.01 + 0.05 * rng.generateDouble(), phase = 6.283 * rng.generateDouble();
+                    const double amplitude = 0.5 * rng.generateDouble();
+                    for (int t = 0; t < frames; ++t)
+                        input(c, t) = float(std::clamp(0.3 + amplitude * std::sin(6.283 * f * t + phase), 0.0, 1.0));
+                }
+                const QString key = QStringLiteral("p%1!%2!vowel_%3").arg(p).arg(QLatin1String(volume)).arg(s);
+                test::writePairFiles(dir, key, input, network.predictOne(input));
+            }
 }
 
 }  // namespace aubs::test
