@@ -2,6 +2,7 @@
 
 #include "widgets/annotation/annotation_panel.h"
 #include "widgets/dataset/dataset_panel.h"
+#include "widgets/infer/model_panel.h"
 #include "widgets/metrics/metrics_panel.h"
 
 #include "autosave.h"
@@ -13,6 +14,7 @@
 #include "core/io/file_error.h"
 #include "core/project/project.h"
 #include "widgets/timeline/timeline_widget.h"
+#include "widgets/train/training_panel.h"
 #include "widgets/video/video_widget.h"
 
 #include <QActionGroup>
@@ -21,6 +23,7 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFileDialog>
+#include <QDir>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
@@ -106,6 +109,19 @@ void MainWindow::createPanels()
                 return;
             m_session.replaceProject(project, QString());
             m_autosave->discard();
+        });
+    // A model trained in the Training panel is offered in the model panel, and its test predictions
+    // join the dataset panel beside the ground truth they were scored on.
+    for (auto *training : findChildren<TrainingPanel *>())
+        connect(training, &TrainingPanel::trainingFinished, this, [this, training](const QString &manifest) {
+            if (manifest.isEmpty())
+                return;
+            if (auto *model = findChild<ModelPanel *>())
+                model->loadModel(manifest);
+            if (auto *dataset = findChild<DatasetPanel *>()) {
+                dataset->setGroundTruth(QDir(training->dataFolder()).filePath(QStringLiteral("ground_truth")));
+                dataset->addPredictions(train::predictionsDirFor(QFileInfo(manifest).dir().filePath(QFileInfo(manifest).completeBaseName() + QStringLiteral(".pth"))));
+            }
         });
     // A panel tabbed with another (lag and avatar with the curves) starts behind it.
     for (const PanelSpec &spec : panelSpecs())

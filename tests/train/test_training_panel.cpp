@@ -1,13 +1,19 @@
 // The Training panel trains on a worker thread with live curves: on teacher data it runs every
 // epoch, keeps the GUI thread free (the event loop runs throughout), writes a model that loads,
-// pauses between batches and cancels. Set AUBS_TRAINING_PANEL_SCREENSHOT=FILE.png to keep a
+// pauses between batches and cancels; in the main window the model goes to the model panel and
+// its test predictions to the dataset panel. Set AUBS_TRAINING_PANEL_SCREENSHOT=FILE.png to keep a
 // picture of it after the run.
 
 #include "core/infer/model.h"
 #include "test_support.h"
 #include "train_test_support.h"
+#include "studio/app/main_window.h"
+#include "widgets/dataset/dataset_panel.h"
+#include "widgets/infer/model_panel.h"
 #include "widgets/session/session.h"
 #include "widgets/train/training_panel.h"
+
+#include <QDockWidget>
 
 #include <QApplication>
 #include <QSignalSpy>
@@ -50,6 +56,36 @@ private slots:
         QCOMPARE(infer::loadModel(manifest).network->outputSize(), 52);
         if (const QString shot = qEnvironmentVariable("AUBS_TRAINING_PANEL_SCREENSHOT"); !shot.isEmpty())
             QVERIFY(panel.grab().save(shot));
+    }
+
+    void finishedModelGoesToTheModelAndDatasetPanels()
+    {
+        QTemporaryDir recovery;
+        studio::MainWindow::Options options;
+        options.interactive = false;
+        options.restoreLayout = false;
+        options.recoveryFolder = recovery.path();
+        studio::MainWindow window(options);
+        window.resize(1400, 900);
+        window.show();
+        auto *panel = window.findChild<TrainingPanel *>();
+        QVERIFY(panel);
+        window.dock(QStringLiteral("training"))->raise();
+        panel->applyPreset(QStringLiteral("GRUNetPack_none_b4_h128_p30"));
+        panel->setDataFolder(m_tmp.filePath(QStringLiteral("pairs")));
+        panel->setOutput(m_tmp.filePath(QStringLiteral("window.pth")));
+        panel->setEpochs(2);
+        QSignalSpy finished(panel, &TrainingPanel::trainingFinished);
+        auto *dataset = window.findChild<DatasetPanel *>();
+        QSignalSpy scored(dataset, &DatasetPanel::finished);
+        QVERIFY(panel->start());
+        QVERIFY(finished.wait(300000));
+        QVERIFY(!finished.first().first().toString().isEmpty());
+        // The model panel runs the new model; the dataset panel scores its test predictions.
+        QCOMPARE(window.findChild<ModelPanel *>()->model().info.sourcePath, QFileInfo(finished.first().first().toString()).absoluteFilePath());
+        QVERIFY(scored.wait(60000) || !dataset->isRunning());
+        qInfo("dataset panel: %s", qPrintable(dataset->statusText()));
+        QVERIFY2(dataset->statusText().startsWith(QStringLiteral("10 recording")), qPrintable(dataset->statusText()));  // the 10 test predictions
     }
 
     void pausesAndCancels()

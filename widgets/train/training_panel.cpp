@@ -163,6 +163,8 @@ void TrainingPanel::setDataFolder(const QString &folder)
         m_out->setText(QDir(folder).filePath(QStringLiteral("../GRUNetPack_RMSELoss_trained.pth")));
 }
 
+QString TrainingPanel::dataFolder() const { return m_folder->text(); }
+
 void TrainingPanel::setOutput(const QString &modelPath) { m_out->setText(modelPath); }
 
 void TrainingPanel::setEpochs(int epochs) { m_epochs->setValue(epochs); }

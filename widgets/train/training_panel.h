@@ -34,6 +34,7 @@ public:
     ~TrainingPanel() override;
 
     void setDataFolder(const QString &folder);
+    QString dataFolder() const;
     void setOutput(const QString &modelPath);
     // Table 1's rows by name, then "custom".
     QStringList presetNames() const;
