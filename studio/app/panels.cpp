@@ -10,6 +10,7 @@
 #include "widgets/metrics/metrics_panel.h"
 #include "widgets/curves/curves_widget.h"
 #include "widgets/timeline/timeline_widget.h"
+#include "widgets/train/training_panel.h"
 #include "widgets/video/video_widget.h"
 
 #include <QCoreApplication>
@@ -32,6 +33,7 @@ const std::vector<PanelSpec> &panelSpecs()
         panel<MetricsPanel>("metrics", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Metrics"), Qt::LeftDockWidgetArea, "channels"),
         panel<DatasetPanel>("dataset", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Dataset"), Qt::RightDockWidgetArea, "curves"),
         panel<LivePanel>("live", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Live"), Qt::LeftDockWidgetArea, "channels"),
+        panel<TrainingPanel>("training", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Training"), Qt::RightDockWidgetArea, "curves"),
     };
     return specs;
 }
