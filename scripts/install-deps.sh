@@ -15,6 +15,9 @@ BUILD_PACKAGES=(
 )
 # For tests and screenshots in a virtual X display.
 TEST_PACKAGES=(xvfb xauth)
+# Audio tests: a private PulseAudio the test starts itself (tests/sound_server.h), speech made by
+# espeak-ng, measured by sox and muxed by ffmpeg.
+TEST_PACKAGES+=(pulseaudio pulseaudio-utils espeak-ng sox ffmpeg)
 
 wanted=("${BUILD_PACKAGES[@]}")
 if [[ "${1:-}" == "--with-test-tools" ]]; then

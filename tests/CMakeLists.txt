@@ -46,7 +46,7 @@ function(aubs_add_test name)
 endfunction()
 
 # One folder per area, mirroring core/ and widgets/.
-foreach(area model io video align metrics infer avatar render report project annotation widgets studio hardening)
+foreach(area model io video align metrics infer avatar render report project annotation audio widgets studio hardening)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
   endif()

@@ -1,0 +1,1 @@
+aubs_add_test(test_sound_server test_sound_server.cpp)
