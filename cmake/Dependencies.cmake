@@ -30,3 +30,9 @@ find_package(TinyGLTF REQUIRED)
 # Zip archives (PyTorch checkpoints) are read with minizip (libminizip-dev).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
+
+# Audio (core/audio): FFmpeg's demuxers, decoders and sample-format conversion (libavformat-dev,
+# libavcodec-dev, libswresample-dev, libavutil-dev); OpenCV reads no audio.
+pkg_check_modules(FFMPEG_AUDIO REQUIRED IMPORTED_TARGET libavformat libavcodec libswresample libavutil)
+# EBU R128 loudness (libebur128-dev).
+pkg_check_modules(EBUR128 REQUIRED IMPORTED_TARGET libebur128)

@@ -1,1 +1,2 @@
 aubs_add_test(test_sound_server test_sound_server.cpp)
+aubs_add_test(test_audio_decoder test_audio_decoder.cpp)
