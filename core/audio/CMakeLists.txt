@@ -3,5 +3,7 @@
 target_sources(aubs_core PRIVATE
   audio_stream.cpp
   audio_decoder.cpp
-  speech_measures.cpp)
+  speech_measures.cpp
+  loudness_csv.cpp
+  wav_writer.cpp)
 target_link_libraries(aubs_core PUBLIC PkgConfig::FFMPEG_AUDIO PkgConfig::EBUR128)

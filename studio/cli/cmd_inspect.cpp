@@ -7,6 +7,7 @@
 #include "core/io/format.h"
 #include "core/io/timecode_table.h"
 #include "core/io/video_probe.h"
+#include "core/audio/audio_stream.h"
 
 #include <QCoreApplication>
 #include <QJsonArray>
@@ -54,6 +55,22 @@ QJsonObject inspectTrack(const QString &path, Format format, const ReadOptions &
     return o;
 }
 
+// The audio streams of a video, as libavformat reads them (core/audio).
+QJsonArray audioStreams(const QString &path)
+{
+    QJsonArray streams;
+    for (const audio::AudioStreamInfo &a : audio::probeAudio(path).streams)
+        streams.append(QJsonObject{{QStringLiteral("index"), a.index},
+                                   {QStringLiteral("codec"), a.codec},
+                                   {QStringLiteral("decodable"), a.decodable},
+                                   {QStringLiteral("rate_hz"), a.sampleRate},
+                                   {QStringLiteral("channels"), a.channels},
+                                   {QStringLiteral("duration_s"), a.duration},
+                                   {QStringLiteral("start_s"), a.startTime},
+                                   {QStringLiteral("offset_to_video_s"), a.offsetToVideo}});
+    return streams;
+}
+
 QJsonObject inspectVideo(const QString &path)
 {
     const VideoInfo v = probeVideo(path);
@@ -66,7 +83,8 @@ QJsonObject inspectVideo(const QString &path)
             {QStringLiteral("invalid_samples"), 0},
             {QStringLiteral("width"), v.width},
             {QStringLiteral("height"), v.height},
-            {QStringLiteral("resolution"), QStringLiteral("%1x%2").arg(v.width).arg(v.height)}};
+            {QStringLiteral("resolution"), QStringLiteral("%1x%2").arg(v.width).arg(v.height)},
+            {QStringLiteral("audio_streams"), audioStreams(path)}};
 }
 
 QJsonObject inspectTimecodeTable(const QString &path)
@@ -117,6 +135,19 @@ void printText(const QJsonObject &o)
         row(tr("rate"), tr("%1 fps").arg(o.value(QLatin1String("rate_hz")).toDouble(), 0, 'g', 8));
         row(tr("duration"), tr("%1 s").arg(o.value(QLatin1String("duration_s")).toDouble(), 0, 'f', 3));
         row(tr("resolution"), o.value(QLatin1String("resolution")).toString());
+        const QJsonArray streams = o.value(QLatin1String("audio_streams")).toArray();
+        if (streams.isEmpty())
+            row(tr("audio"), tr("none"));
+        for (const QJsonValue &a : streams)
+            row(tr("audio"), tr("stream %1: %2%3, %4 Hz, %5 channels, %6 s, starts at %7 s (%8 ms after the video)")
+                                 .arg(a[QLatin1String("index")].toInt())
+                                 .arg(a[QLatin1String("codec")].toString(),
+                                      a[QLatin1String("decodable")].toBool() ? QString() : tr(" (no decoder)"))
+                                 .arg(a[QLatin1String("rate_hz")].toInt())
+                                 .arg(a[QLatin1String("channels")].toInt())
+                                 .arg(a[QLatin1String("duration_s")].toDouble(), 0, 'f', 3)
+                                 .arg(a[QLatin1String("start_s")].toDouble(), 0, 'f', 3)
+                                 .arg(a[QLatin1String("offset_to_video_s")].toDouble() * 1000.0, 0, 'f', 1));
         return;
     }
     QStringList names;

@@ -1,2 +1,6 @@
 aubs_add_test(test_sound_server test_sound_server.cpp)
 aubs_add_test(test_audio_decoder test_audio_decoder.cpp)
+# Runs the aubs binary: needs it built first and its path.
+aubs_add_test(test_audio_cli test_audio_cli.cpp)
+add_dependencies(test_audio_cli aubs)
+target_compile_definitions(test_audio_cli PRIVATE AUBS_CLI="$<TARGET_FILE:aubs>")
