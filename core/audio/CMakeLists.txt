@@ -5,5 +5,6 @@ target_sources(aubs_core PRIVATE
   audio_decoder.cpp
   speech_measures.cpp
   loudness_csv.cpp
-  wav_writer.cpp)
+  wav_writer.cpp
+  peak_cache.cpp)
 target_link_libraries(aubs_core PUBLIC PkgConfig::FFMPEG_AUDIO PkgConfig::EBUR128)

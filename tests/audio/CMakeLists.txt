@@ -1,5 +1,6 @@
 aubs_add_test(test_sound_server test_sound_server.cpp)
 aubs_add_test(test_audio_decoder test_audio_decoder.cpp)
+aubs_add_test(test_peak_cache test_peak_cache.cpp)
 # Runs the aubs binary: needs it built first and its path.
 aubs_add_test(test_audio_cli test_audio_cli.cpp)
 add_dependencies(test_audio_cli aubs)
