@@ -9,7 +9,7 @@ function(aubs_add_bench name)
   add_dependencies(bench ${name})
 endfunction()
 
-foreach(area io align metrics infer avatar annotation widgets)
+foreach(area io align metrics infer avatar annotation audio widgets)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
   endif()

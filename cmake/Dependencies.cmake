@@ -4,6 +4,8 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Test)
 if(AUBS_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport LinguistTools)
+  # Audio playback (qt6-multimedia-dev); its time stretcher is found below with pkg-config.
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Multimedia)
   # Debian's Qt 6 build of QCustomPlot (libqcustomplot-dev).
   find_package(QCustomPlotQt6 REQUIRED)
 endif()
@@ -36,3 +38,7 @@ pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 pkg_check_modules(FFMPEG_AUDIO REQUIRED IMPORTED_TARGET libavformat libavcodec libswresample libavutil)
 # EBU R128 loudness (libebur128-dev).
 pkg_check_modules(EBUR128 REQUIRED IMPORTED_TARGET libebur128)
+if(AUBS_BUILD_GUI)
+  # The playback's time stretcher, tempo changed and pitch kept (libsoundtouch-dev).
+  pkg_check_modules(SOUNDTOUCH REQUIRED IMPORTED_TARGET soundtouch)
+endif()

@@ -12,6 +12,7 @@ BUILD_PACKAGES=(
   libvtk9-dev libopencv-dev libeigen3-dev libtinygltf-dev nlohmann-json3-dev libminizip-dev zlib1g-dev
   libgl1-mesa-dri
   libavformat-dev libavcodec-dev libswresample-dev libavutil-dev libebur128-dev
+  qt6-multimedia-dev libsoundtouch-dev
   qt6-qpa-plugins
 )
 # For tests and screenshots in a virtual X display.

@@ -3,7 +3,7 @@ add_library(aubs_widgets STATIC)
 target_include_directories(aubs_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(aubs_widgets PUBLIC aubs_core Qt6::Widgets Qt6::OpenGLWidgets QCustomPlotQt6::QCustomPlotQt6)
 
-foreach(area session timeline curves video avatar align metrics dataset infer annotation)
+foreach(area session timeline curves video audio avatar align metrics dataset infer annotation)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
   endif()

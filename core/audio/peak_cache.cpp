@@ -35,18 +35,39 @@ size_t PeakCache::bytes() const
 void PeakCache::appendSamples(const float *mono, qint64 count)
 {
     auto &base = m_levels[0];
-    for (qint64 i = 0; i < count; ++i) {
-        const float v = mono[i];
-        if (m_blockFill == 0) {
-            m_blockLo = m_blockHi = v;
-        } else {
-            m_blockLo = std::min(m_blockLo, v);
-            m_blockHi = std::max(m_blockHi, v);
-        }
+    qint64 i = 0;
+    // Finish the block a previous call left open, one sample at a time.
+    for (; i < count && m_blockFill > 0; ++i) {
+        m_blockLo = std::min(m_blockLo, mono[i]);
+        m_blockHi = std::max(m_blockHi, mono[i]);
         if (++m_blockFill == kBaseBlock) {
             base.push_back({quantise(m_blockLo), quantise(m_blockHi)});
             m_blockFill = 0;
         }
+    }
+    // Whole blocks: eight independent lanes, which the compiler turns into vector min/max.
+    for (; i + kBaseBlock <= count; i += kBaseBlock) {
+        float lo[8], hi[8];
+        for (int l = 0; l < 8; ++l)
+            lo[l] = hi[l] = mono[i + l];
+        for (int k = 8; k < kBaseBlock; k += 8)
+            for (int l = 0; l < 8; ++l) {
+                const float v = mono[i + k + l];
+                lo[l] = v < lo[l] ? v : lo[l];
+                hi[l] = v > hi[l] ? v : hi[l];
+            }
+        float blo = lo[0], bhi = hi[0];
+        for (int l = 1; l < 8; ++l) {
+            blo = std::min(blo, lo[l]);
+            bhi = std::max(bhi, hi[l]);
+        }
+        base.push_back({quantise(blo), quantise(bhi)});
+    }
+    // The start of the next block.
+    for (; i < count; ++i) {
+        m_blockLo = m_blockFill == 0 ? mono[i] : std::min(m_blockLo, mono[i]);
+        m_blockHi = m_blockFill == 0 ? mono[i] : std::max(m_blockHi, mono[i]);
+        ++m_blockFill;
     }
     m_samples += count;
 }

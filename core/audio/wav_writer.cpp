@@ -12,7 +12,15 @@ namespace aubs::audio {
 
 namespace {
 
-QByteArray header(int rate, int channels, quint64 dataBytes)
+void writeAll(QFile &f, const char *data, qint64 size)
+{
+    if (f.write(data, size) != size)
+        throw FileError(f.fileName(), detail::AudioText::tr("cannot write: %1").arg(f.errorString()));
+}
+
+}  // namespace
+
+QByteArray wavHeader(int rate, int channels, quint64 dataBytes, WavSamples samples)
 {
     QByteArray h;
     auto u32 = [&](quint32 v) {
@@ -23,33 +31,29 @@ QByteArray header(int rate, int channels, quint64 dataBytes)
         const quint16 le = qToLittleEndian(v);
         h.append(reinterpret_cast<const char *>(&le), 2);
     };
-    const quint32 bytesPerFrame = quint32(channels) * 4u;
+    const bool isFloat = samples == WavSamples::Float32;
+    const quint32 bytesPerSample = isFloat ? 4u : 2u;
+    const quint32 bytesPerFrame = quint32(channels) * bytesPerSample;
     h.append("RIFF");
-    u32(quint32(4 + 26 + 12 + 8 + dataBytes));
+    u32(quint32((isFloat ? 4 + 26 + 12 + 8 : 4 + 24 + 8) + dataBytes));
     h.append("WAVEfmt ");
-    u32(18);
-    u16(3);  // WAVE_FORMAT_IEEE_FLOAT
+    u32(isFloat ? 18 : 16);
+    u16(isFloat ? 3 : 1);  // WAVE_FORMAT_IEEE_FLOAT or WAVE_FORMAT_PCM
     u16(quint16(channels));
     u32(quint32(rate));
     u32(quint32(rate) * bytesPerFrame);
     u16(quint16(bytesPerFrame));
-    u16(32);
-    u16(0);  // cbSize
-    h.append("fact");
-    u32(4);
-    u32(quint32(dataBytes / bytesPerFrame));
+    u16(quint16(bytesPerSample * 8));
+    if (isFloat) {
+        u16(0);  // cbSize
+        h.append("fact");
+        u32(4);
+        u32(bytesPerFrame ? quint32(dataBytes / bytesPerFrame) : 0u);
+    }
     h.append("data");
     u32(quint32(dataBytes));
     return h;
 }
-
-void writeAll(QFile &f, const char *data, qint64 size)
-{
-    if (f.write(data, size) != size)
-        throw FileError(f.fileName(), detail::AudioText::tr("cannot write: %1").arg(f.errorString()));
-}
-
-}  // namespace
 
 qint64 writeWav(AudioDecoder &decoder, const QString &path, const Progress &progress)
 {
@@ -60,7 +64,8 @@ qint64 writeWav(AudioDecoder &decoder, const QString &path, const Progress &prog
     QFile f(output.writePath());
     if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate))
         throw FileError(path, detail::AudioText::tr("cannot write: %1").arg(f.errorString()));
-    writeAll(f, header(rate, channels, 0).constData(), header(rate, channels, 0).size());
+    const QByteArray placeholder = wavHeader(rate, channels, 0, WavSamples::Float32);
+    writeAll(f, placeholder.constData(), placeholder.size());
     std::vector<float> block;
     quint64 dataBytes = 0;
     qint64 frames = 0;
@@ -80,7 +85,7 @@ qint64 writeWav(AudioDecoder &decoder, const QString &path, const Progress &prog
             throw Cancelled{};
     }
     if (!f.isSequential()) {
-        const QByteArray h = header(rate, channels, dataBytes);
+        const QByteArray h = wavHeader(rate, channels, dataBytes, WavSamples::Float32);
         if (!f.seek(0))
             throw FileError(path, detail::AudioText::tr("cannot write: %1").arg(f.errorString()));
         writeAll(f, h.constData(), h.size());

@@ -1,6 +1,7 @@
 #include "panels.h"
 
 #include "widgets/annotation/annotation_panel.h"
+#include "widgets/audio/audio_panel.h"
 #include "widgets/avatar/avatar_panel.h"
 #include "widgets/align/lag_panel.h"
 #include "widgets/curves/channel_list.h"
@@ -24,6 +25,7 @@ const std::vector<PanelSpec> &panelSpecs()
         panel<ChannelList>("channels", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Channels"), Qt::LeftDockWidgetArea),
         panel<CurvesWidget>("curves", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Curves"), Qt::RightDockWidgetArea),
         panel<TimelineWidget>("timeline", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Timeline"), Qt::BottomDockWidgetArea),
+        panel<AudioPanel>("audio", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Audio"), Qt::BottomDockWidgetArea, "annotations"),
         panel<AnnotationPanel>("annotations", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Annotations"), Qt::BottomDockWidgetArea),
         panel<ModelPanel>("model", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Model"), Qt::LeftDockWidgetArea, "channels"),
         panel<AvatarPanel>("avatar", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Avatar"), Qt::RightDockWidgetArea, "curves"),

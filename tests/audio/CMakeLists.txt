@@ -5,3 +5,5 @@ aubs_add_test(test_peak_cache test_peak_cache.cpp)
 aubs_add_test(test_audio_cli test_audio_cli.cpp)
 add_dependencies(test_audio_cli aubs)
 target_compile_definitions(test_audio_cli PRIVATE AUBS_CLI="$<TARGET_FILE:aubs>")
+# Plays through a private PulseAudio (tests/sound_server.h).
+aubs_add_test(test_audio_player test_audio_player.cpp LIBS aubs_widgets)

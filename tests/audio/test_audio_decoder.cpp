@@ -4,6 +4,7 @@
 
 #include "audio_fixtures.h"
 #include "core/audio/audio_decoder.h"
+#include "core/audio/wav_writer.h"
 #include "core/io/file_error.h"
 #include "test_support.h"
 
@@ -59,22 +60,7 @@ int bestLag(const std::vector<float> &hay, const std::vector<float> &needle, int
 
 QByteArray wavHeader(int rate, int channels, quint32 dataBytes)
 {
-    QByteArray h;
-    auto u32 = [&](quint32 v) { h.append(reinterpret_cast<const char *>(&v), 4); };
-    auto u16 = [&](quint16 v) { h.append(reinterpret_cast<const char *>(&v), 2); };
-    h.append("RIFF");
-    u32(36 + dataBytes);
-    h.append("WAVEfmt ");
-    u32(16);
-    u16(1);
-    u16(quint16(channels));
-    u32(quint32(rate));
-    u32(quint32(rate * channels * 2));
-    u16(quint16(channels * 2));
-    u16(16);
-    h.append("data");
-    u32(dataBytes);
-    return h;
+    return audio::wavHeader(rate, channels, dataBytes, audio::WavSamples::Pcm16);
 }
 
 }  // namespace

@@ -350,6 +350,7 @@ QJsonObject Session::viewSettings(const QString &panelKey) const
 void Session::setViewSettings(const QString &panelKey, const QJsonObject &settings)
 {
     m_project.view.insert(panelKey, settings);
+    emit viewSettingsChanged(panelKey);
 }
 
 void Session::setSelectedTrack(int index)

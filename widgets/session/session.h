@@ -133,6 +133,8 @@ signals:
     void projectPathChanged(const QString &path);
     void selectedTrackChanged(int index);
     void shownChannelsChanged(const QStringList &channels);
+    // A panel saved its view settings (e.g. "curves" and its time_range: the waveform follows it).
+    void viewSettingsChanged(const QString &panelKey);
 
 private:
     class Group;
