@@ -42,6 +42,17 @@ double AudioFeed::streamPosition() const
     return m_position;
 }
 
+const float *AudioFeed::decode(qint64 frames, qint64 *got)
+{
+    m_block.clear();
+    *got = m_decoder.read(m_block, frames);
+    if (m_in == m_out)
+        return m_block.data();
+    m_mixed.resize(size_t(*got));
+    audio::mixToMono(m_block.data(), *got, m_in, m_mixed.data());
+    return m_mixed.data();
+}
+
 qint64 AudioFeed::readData(char *data, qint64 maxSize)
 {
     const qint64 frameBytes = qint64(m_out * sizeof(float));
@@ -68,31 +79,18 @@ qint64 AudioFeed::readData(char *data, qint64 maxSize)
     while (done < frames) {
         qint64 n = 0;
         if (m_tempo == 1.0) {
-            m_block.clear();
-            n = m_decoder.read(m_block, frames - done);
+            const float *src = decode(frames - done, &n);
             if (n == 0)
                 break;
-            const float *src = m_block.data();
-            if (m_in != m_out) {
-                m_mixed.resize(size_t(n));
-                audio::mixToMono(m_block.data(), n, m_in, m_mixed.data());
-                src = m_mixed.data();
-            }
             std::memcpy(out + done * m_out, src, size_t(n * frameBytes));
             m_position += double(n);
         } else {
             n = qint64(m_stretch.receiveSamples(out + done * m_out, uint(frames - done)));
             if (n == 0) {
-                m_block.clear();
-                const qint64 got = m_decoder.read(m_block, 1024);
+                qint64 got = 0;
+                const float *src = decode(1024, &got);
                 if (got == 0)
                     break;
-                const float *src = m_block.data();
-                if (m_in != m_out) {
-                    m_mixed.resize(size_t(got));
-                    audio::mixToMono(m_block.data(), got, m_in, m_mixed.data());
-                    src = m_mixed.data();
-                }
                 m_stretch.putSamples(src, uint(got));
                 continue;
             }

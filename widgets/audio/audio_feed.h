@@ -36,6 +36,9 @@ protected:
     qint64 writeData(const char *, qint64) override { return -1; }
 
 private:
+    // Up to `frames` decoded output frames (mixed to mono when needed); *got says how many.
+    const float *decode(qint64 frames, qint64 *got);
+
     audio::AudioDecoder m_decoder;
     soundtouch::SoundTouch m_stretch;
     int m_in = 1;   // stream channels
