@@ -7,3 +7,4 @@ add_dependencies(test_audio_cli aubs)
 target_compile_definitions(test_audio_cli PRIVATE AUBS_CLI="$<TARGET_FILE:aubs>")
 # Plays through a private PulseAudio (tests/sound_server.h).
 aubs_add_test(test_audio_player test_audio_player.cpp LIBS aubs_widgets)
+aubs_add_test(test_audio_panel test_audio_panel.cpp LIBS aubs_widgets)
