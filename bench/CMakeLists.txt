@@ -9,4 +9,4 @@ function(aubs_add_bench name)
   add_dependencies(bench ${name})
 endfunction()
 
-aubs_add_areas(io align metrics infer train avatar annotation widgets cluster)
+aubs_add_areas(io align metrics infer train avatar annotation audio widgets cluster)

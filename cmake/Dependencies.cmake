@@ -5,7 +5,9 @@
 # core/live receives Live Link Face's UDP stream.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Network Test LinguistTools)
 if(AUBS_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport Multimedia)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport)
+  # Audio playback and the microphone (qt6-multimedia-dev); the time stretcher is found below with pkg-config.
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Multimedia)
   # Debian's Qt 6 build of QCustomPlot (libqcustomplot-dev).
   find_package(QCustomPlotQt6 REQUIRED)
 endif()
@@ -35,3 +37,13 @@ find_package(TinyGLTF REQUIRED)
 # Zip archives (PyTorch checkpoints) are read with minizip (libminizip-dev).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
+
+# Audio (core/audio): FFmpeg's demuxers, decoders and sample-format conversion (libavformat-dev,
+# libavcodec-dev, libswresample-dev, libavutil-dev); OpenCV reads no audio.
+pkg_check_modules(FFMPEG_AUDIO REQUIRED IMPORTED_TARGET libavformat libavcodec libswresample libavutil)
+# EBU R128 loudness (libebur128-dev).
+pkg_check_modules(EBUR128 REQUIRED IMPORTED_TARGET libebur128)
+if(AUBS_BUILD_GUI)
+  # The playback's time stretcher, tempo changed and pitch kept (libsoundtouch-dev).
+  pkg_check_modules(SOUNDTOUCH REQUIRED IMPORTED_TARGET soundtouch)
+endif()

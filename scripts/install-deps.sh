@@ -11,20 +11,21 @@ BUILD_PACKAGES=(
   libqcustomplot-dev
   libvtk9-dev libopencv-dev libeigen3-dev libtinygltf-dev nlohmann-json3-dev libminizip-dev zlib1g-dev
   libgl1-mesa-dri
+  libavformat-dev libavcodec-dev libswresample-dev libavutil-dev libebur128-dev
+  qt6-multimedia-dev libsoundtouch-dev
   qt6-qpa-plugins
   # CJK glyphs for the Japanese interface (without one, every kanji is an empty box).
   fonts-noto-cjk
   # Qt's own strings (--help's "Usage:", dialog buttons) in the interface language.
   qt6-translations-l10n
-  # Qt Multimedia: the microphone and audio playback.
-  qt6-multimedia-dev
   # The aubs Python module (python/).
   python3-dev pybind11-dev python3-numpy
 )
 # For tests and screenshots in a virtual X display.
 TEST_PACKAGES=(xvfb xauth)
-# A private PulseAudio the sound tests start themselves (tests/sound_server.h).
-TEST_PACKAGES+=(pulseaudio pulseaudio-utils)
+# Sound tests: a private PulseAudio the tests start themselves (tests/sound_server.h), speech made
+# by espeak-ng, measured by sox and muxed by ffmpeg.
+TEST_PACKAGES+=(pulseaudio pulseaudio-utils espeak-ng sox ffmpeg)
 # tests/cluster: a real single-node Slurm started by test_slurm.
 TEST_PACKAGES+=(slurm-wlm munge)
 # python/tests: the module against SciPy and pandas.

@@ -46,7 +46,7 @@ function(aubs_add_test name)
 endfunction()
 
 # One folder per area, mirroring core/ and widgets/.
-aubs_add_areas(model io video align metrics infer train avatar report project annotation live i18n widgets studio hardening cluster)
+aubs_add_areas(model io video align metrics infer train avatar report project annotation audio live i18n widgets studio hardening cluster)
 
 get_property(aubs_headless_tests GLOBAL PROPERTY AUBS_HEADLESS_TESTS)
 add_custom_target(headless_tests)
