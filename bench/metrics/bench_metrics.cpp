@@ -12,6 +12,7 @@
 #include "core/io/format.h"
 #include "core/metrics/metrics_run.h"
 #include "core/report/metrics_report.h"
+#include "core/report/report_files.h"
 #include "core/model/vocabulary.h"
 
 #include <QCoreApplication>
@@ -129,11 +130,7 @@ int main(int argc, char **argv)
         report::ReportOptions options;
         options.jobs = jobs;
         const report::ReportContent content = report::buildMetricsReport(request, last, options);
-        QFile html(dir.filePath(QStringLiteral("report.html")));
-        if (!html.open(QIODevice::WriteOnly))
-            qFatal("cannot write the report");
-        html.write(report::toHtml(content.document).toUtf8());
-        report::writeReportData(dir.filePath(QStringLiteral("report-data")), last, options, content.provenance);
+        report::writeReportFiles(dir.filePath(QStringLiteral("report.html")), content, last, options, {});
         rms.push_back(double(t.nsecsElapsed()) / 1e6);
         rcpu.push_back((cpuSeconds() - c0) * 1e3);
     }

@@ -2,6 +2,7 @@
 target_sources(aubs_core PRIVATE
   smoothing.cpp
   cross_correlation.cpp
+  channel_pairs.cpp
   lag_estimator.cpp
   paper_correction.cpp
   lag_table.cpp)

@@ -1,5 +1,6 @@
 #include "core/align/lag_estimator.h"
 
+#include "core/align/channel_pairs.h"
 #include "core/align/cross_correlation.h"
 #include "core/align/smoothing.h"
 #include "core/io/file_error.h"
@@ -269,7 +270,7 @@ std::vector<double> channelSignal(const Track &t, const QString &name, bool brid
                       .arg(t.channelCount())
                       .arg(t.channelNames().mid(0, 8).join(QStringLiteral(", ")) +
                            (t.channelCount() > 8 ? QStringLiteral(", ...") : QString())));
-    const double scale = name.endsWith(QLatin1String("_r")) ? 1.0 / 5.0 : 1.0;
+    const double scale = channelScale(name);
     const int n = t.sampleCount();
     const float *src = t.channelData(c);
     std::vector<double> x(static_cast<size_t>(n));

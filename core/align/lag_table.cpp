@@ -1,13 +1,14 @@
 #include "core/align/lag_table.h"
 
 #include "core/align/paper_correction.h"
+#include "core/io/atomic_write.h"
+#include "core/io/csv_table.h"
 #include "core/io/file_error.h"
 #include "core/io/format.h"
 
+#include <QCoreApplication>
 #include <QDirIterator>
 #include <QFileInfo>
-#include <QSaveFile>
-#include <charconv>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -57,17 +58,6 @@ std::map<QString, Found> scan(const QString &dir, const KeyPattern &pattern, QSt
             duplicates << p;
     }
     return byKey;
-}
-
-QString number(double v)
-{
-    if (std::isinf(v))
-        return v > 0 ? QStringLiteral("inf") : QStringLiteral("-inf");
-    if (std::isnan(v))
-        return QString();
-    char buffer[32];
-    const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest exact, as pandas writes
-    return QString::fromLatin1(buffer, int(r.ptr - buffer));
 }
 
 }  // namespace
@@ -153,34 +143,91 @@ std::vector<LagRow> computeLagTable(const std::vector<LagPairFiles> &pairs, cons
     return rows;
 }
 
+namespace {
+
+// The paper's columns (au_bs_lagMeasure.ipynb), then ours.
+const QStringList &paperColumns()
+{
+    static const QStringList columns{QStringLiteral("participant_id"), QStringLiteral("blendshape_scriptID"),
+                                     QStringLiteral("average_frame_rate_OF"), QStringLiteral("average_frame_rate_ARKIT"),
+                                     QStringLiteral("n_frames_OF"), QStringLiteral("n_frame_ARKIT"),
+                                     QStringLiteral("max_lag"), QStringLiteral("delay_ms"), QStringLiteral("max_corr")};
+    return columns;
+}
+
+}  // namespace
+
 QString lagTableText(const std::vector<LagRow> &rows, bool confidence)
 {
-    QString text = QStringLiteral("participant_id,blendshape_scriptID,average_frame_rate_OF,average_frame_rate_ARKIT,"
-                                  "n_frames_OF,n_frame_ARKIT,max_lag,delay_ms,max_corr,outlier");
+    QStringList header = paperColumns();
+    header << QStringLiteral("outlier");
     if (confidence)
-        text += QStringLiteral(",offset_s,peak_ncc,peak_ratio");
-    text += QLatin1Char('\n');
+        header << QStringLiteral("offset_s") << QStringLiteral("peak_ncc") << QStringLiteral("peak_ratio");
+    QString text = csvRecord(header);
     for (const LagRow &r : rows) {
         if (!r.error.isEmpty())
             continue;
         const LagEstimate &e = r.estimate;
-        QStringList cells{r.participantId, r.blendshapeScriptId, number(e.referenceRateHz), number(e.targetRateHz),
+        QStringList cells{r.participantId, r.blendshapeScriptId, csvNumber(e.referenceRateHz), csvNumber(e.targetRateHz),
                           QString::number(e.referenceSamples), QString::number(e.targetSamples),
-                          QString::number(e.maxLag), number(e.delaySeconds), number(e.maxCorr),
+                          QString::number(e.maxLag), csvNumber(e.delaySeconds), csvNumber(e.maxCorr),
                           r.outlier ? QStringLiteral("1") : QStringLiteral("0")};
         if (confidence)
-            cells << number(e.offsetSeconds) << number(e.peakNcc) << number(e.peakRatio);
-        text += cells.join(QLatin1Char(',')) + QLatin1Char('\n');
+            cells << csvNumber(e.offsetSeconds) << csvNumber(e.peakNcc) << csvNumber(e.peakRatio);
+        text += csvRecord(cells);
     }
     return text;
 }
 
 void writeLagTable(const QString &path, const std::vector<LagRow> &rows, bool confidence)
 {
-    const QByteArray bytes = lagTableText(rows, confidence).toUtf8();
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit())
-        throw FileError(path, QStringLiteral("cannot write the lag table: %1").arg(f.errorString()));
+    writeFileAtomically(path, lagTableText(rows, confidence).toUtf8());
+}
+
+std::vector<LagRow> readLagTable(const QString &path)
+{
+    const CsvTable table = readCsvTable(path);
+    auto column = [&](const QString &name, bool required) {
+        const int i = table.column(name);
+        if (i < 0 && required)
+            throw FileError(path, QCoreApplication::translate("aubs::align", "no column '%1'; expected the lag table of `aubs lag --out` "
+                                                                             "(max_lag, delay_ms, max_corr, ...)").arg(name), 1);
+        return i;
+    };
+    const QStringList &names = paperColumns();
+    std::vector<int> col;
+    for (int c = 0; c < names.size(); ++c)
+        col.push_back(column(names[c], c >= 6));  // max_lag, delay_ms and max_corr are required
+    const int outlier = column(QStringLiteral("outlier"), false);
+    std::vector<LagRow> rows;
+    for (size_t r = 0; r < table.rows.size(); ++r) {
+        auto number = [&](int c, bool required) {
+            const QString text = table.at(r, c);
+            bool ok = false;
+            const double v = text.trimmed().toDouble(&ok);
+            if (c >= 0 && !ok && required)
+                table.fail(r, c, QCoreApplication::translate("aubs::align", "expected a number in column '%1'").arg(table.header[c]));
+            return ok ? v : std::nan("");
+        };
+        auto whole = [&](int c) {
+            const double v = number(c, false);
+            return std::isfinite(v) ? int(v) : 0;
+        };
+        LagRow row;
+        row.participantId = table.at(r, col[0]);
+        row.blendshapeScriptId = table.at(r, col[1]);
+        LagEstimate &e = row.estimate;
+        e.referenceRateHz = number(col[2], false);
+        e.targetRateHz = number(col[3], false);
+        e.referenceSamples = whole(col[4]);
+        e.targetSamples = whole(col[5]);
+        e.maxLag = int(std::lround(number(col[6], true)));
+        e.delaySeconds = number(col[7], true);
+        e.maxCorr = number(col[8], true);
+        row.outlier = whole(outlier) != 0;
+        rows.push_back(std::move(row));
+    }
+    return rows;
 }
 
 }  // namespace aubs::align

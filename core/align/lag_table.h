@@ -73,7 +73,13 @@ LagRow computeLagRow(const LagPairFiles &pair, const LagBatchOptions &options);
 // average_frame_rate_ARKIT, n_frames_OF, n_frame_ARKIT, max_lag, delay_ms, max_corr (the paper's
 // columns; delay_ms holds seconds as in the paper), then outlier (0/1); with confidence also
 // offset_s, peak_ncc, peak_ratio. Rows with an error are left out. Throws FileError.
+// Written atomically (core/io/atomic_write.h).
 void writeLagTable(const QString &path, const std::vector<LagRow> &rows, bool confidence = false);
 QString lagTableText(const std::vector<LagRow> &rows, bool confidence = false);
+
+// Reads a lag table back (for the report's lag summary): max_lag, delay_ms and max_corr are
+// required, the paper's other columns and outlier are kept when present (files and error are
+// empty). Throws FileError naming the file, line and column.
+std::vector<LagRow> readLagTable(const QString &path);
 
 }  // namespace aubs::align

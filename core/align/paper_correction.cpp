@@ -1,5 +1,6 @@
 #include "core/align/paper_correction.h"
 
+#include "core/align/channel_pairs.h"
 #include "core/align/smoothing.h"
 #include "core/io/blendshape_writer.h"
 #include "core/io/file_error.h"
@@ -87,7 +88,7 @@ AlignedPair paperCorrection(const Track &openFace, const Track &arkit, int maxLa
         throw FileError(arkit.source().path, QStringLiteral("dropping %1 leading rows of %2 leaves nothing to pair")
                                                  .arg(drop)
                                                  .arg(arkit.sampleCount()));
-    return {smoothedSlice(openFace, aus, 1.0 / 5.0, window, 0, rows),
+    return {smoothedSlice(openFace, aus, kAuIntensityScale, window, 0, rows),
             smoothedSlice(arkit, shapes, 1.0, window, drop, rows)};
 }
 

@@ -125,8 +125,7 @@ IntervalList runsToIntervals(const std::vector<double> &times, const std::vector
 
 double samplePeriod(const Track &track)
 {
-    const double rate = track.nominalRate() > 0 ? track.nominalRate() : track.measuredRate();
-    return rate > 0 ? 1.0 / rate : 0.0;
+    return 1.0 / track.frameRate();
 }
 
 std::vector<uint8_t> coverage(const std::vector<double> &times, const IntervalList &intervals)

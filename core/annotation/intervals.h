@@ -47,8 +47,7 @@ IntervalList evaluationWindows(const AnnotationSet &set, const std::vector<Label
 // of a track, or a gap in the timestamps).
 IntervalList runsToIntervals(const std::vector<double> &times, const std::vector<uint8_t> &mask, double period);
 
-// A track's sample period: 1 / its nominal rate, or 1 / its measured rate when it declares none;
-// 0 for a track with neither.
+// A track's sample period: 1 / Track::frameRate() (nominal, else measured, else the fallback).
 double samplePeriod(const Track &track);
 
 // Per time, whether it lies in one of the intervals (t in [start, end)). times sorted.

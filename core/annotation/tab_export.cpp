@@ -1,5 +1,7 @@
 #include "core/annotation/tab_export.h"
 
+#include "core/io/csv_table.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -15,11 +17,7 @@ QString field(const QString &text, QChar separator)
         s.replace(QLatin1Char('\t'), QLatin1Char(' ')).replace(QLatin1Char('\n'), QLatin1Char(' '));
         return s.remove(QLatin1Char('\r'));
     }
-    if (!text.contains(separator) && !text.contains(QLatin1Char('"')) && !text.contains(QLatin1Char('\n')))
-        return text;
-    QString quoted = text;
-    quoted.replace(QLatin1String("\""), QLatin1String("\"\""));
-    return QLatin1Char('"') + quoted + QLatin1Char('"');
+    return csvField(text, separator);
 }
 
 QString seconds(double t)

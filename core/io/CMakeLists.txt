@@ -3,6 +3,7 @@ target_sources(aubs_core PRIVATE
   atomic_write.cpp
   file_bytes.cpp
   csv_reader.cpp
+  csv_table.cpp
   decimal.cpp
   track_builder.cpp
   timecode.cpp

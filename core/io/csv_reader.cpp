@@ -123,6 +123,67 @@ bool CsvReader::readLine(std::string_view &line)
     return false;
 }
 
+bool CsvReader::readRecord(QStringList &fields)
+{
+    fields.clear();
+    // Blank lines between records are skipped, as readLine does.
+    while (m_pos < m_end) {
+        const char *nl = static_cast<const char *>(std::memchr(m_pos, '\n', size_t(m_end - m_pos)));
+        if (!trim(std::string_view(m_pos, size_t((nl ? nl : m_end) - m_pos))).empty())
+            break;
+        m_pos = nl ? nl + 1 : m_end;
+        ++m_line;
+    }
+    if (m_pos >= m_end)
+        return false;
+    m_recordLine = ++m_line;
+    const char delimiter = m_delimiter ? m_delimiter : ',';
+    enum class State { Unquoted, Quoted, AfterQuote } state = State::Unquoted;
+    std::string field;
+    const auto finish = [&] {
+        const std::string_view text = state == State::Unquoted ? trim(field) : std::string_view(field);
+        fields << QString::fromUtf8(text.data(), qsizetype(text.size()));
+        field.clear();
+        state = State::Unquoted;
+    };
+    const char *p = m_pos;
+    for (; p < m_end; ++p) {
+        const char c = *p;
+        if (state == State::Quoted) {
+            if (c == '"' && p + 1 < m_end && p[1] == '"') {
+                field += '"';
+                ++p;
+            } else if (c == '"') {
+                state = State::AfterQuote;
+            } else {
+                m_line += c == '\n';
+                field += c;
+            }
+        } else if (c == delimiter) {
+            finish();
+        } else if (c == '\n') {
+            break;
+        } else if (state == State::AfterQuote) {
+            if (c != ' ' && c != '\t' && c != '\r')
+                fail(QCoreApplication::translate("aubs", "text after the closing quote of field %1").arg(fields.size() + 1),
+                     fields.size() + 1);
+        } else if (c == '"' && trim(field).empty()) {
+            field.clear();
+            state = State::Quoted;
+        } else {
+            field += c;
+        }
+    }
+    if (state == State::Quoted) {
+        m_line = m_recordLine;
+        fail(QCoreApplication::translate("aubs", "the quote opened in field %1 is never closed").arg(fields.size() + 1),
+             fields.size() + 1);
+    }
+    finish();
+    m_pos = p < m_end ? p + 1 : m_end;
+    return true;
+}
+
 char CsvReader::detectDelimiter(std::string_view line)
 {
     size_t comma = 0, semicolon = 0, tab = 0;

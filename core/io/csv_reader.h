@@ -69,6 +69,14 @@ public:
     // Splits a line read with readLine.
     void split(std::string_view line, std::vector<std::string_view> &fields) const;
 
+    // Reads the next non-blank record with RFC 4180 quoting, as table CSVs need (csv_table.h):
+    // a quoted field may hold the delimiter, doubled quotes and line breaks; unquoted fields are
+    // trimmed. False at the end of the file; FileError for a quote left open or text after a
+    // closing quote. The delimiter is ',' unless one was set.
+    bool readRecord(QStringList &fields);
+    // 1-based line on which the record most recently read began.
+    qint64 recordLine() const { return m_recordLine; }
+
     // The header row as trimmed, unquoted names; throws FileError for an empty file.
     QStringList readHeader();
 
@@ -101,6 +109,7 @@ private:
     const char *m_pos = nullptr;
     const char *m_end = nullptr;
     qint64 m_line = 0;
+    qint64 m_recordLine = 0;
     char m_delimiter = 0;
 };
 

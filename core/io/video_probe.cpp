@@ -1,9 +1,9 @@
 #include "core/io/video_probe.h"
 
 #include "core/io/file_error.h"
+#include "core/video/open_video.h"
 
 #include <QCoreApplication>
-#include <QFileInfo>
 #include <cmath>
 #include <opencv2/videoio.hpp>
 
@@ -12,13 +12,8 @@ namespace aubs {
 VideoInfo probeVideo(const QString &path)
 {
     const auto tr = [](const char *text) { return QCoreApplication::translate("aubs", text); };
-    if (!QFileInfo(path).isFile())
-        throw FileError(path, tr("cannot open: no such file"));
-    // The FFmpeg backend explicitly: CAP_ANY may pick GStreamer or an image-sequence reader,
-    // which count frames differently.
-    cv::VideoCapture cap(QFileInfo(path).absoluteFilePath().toStdString(), cv::CAP_FFMPEG);
-    if (!cap.isOpened())
-        throw FileError(path, tr("OpenCV's FFmpeg backend cannot open this file as a video"));
+    cv::VideoCapture cap;
+    openVideo(path, &cap);
     VideoInfo info;
     info.path = path;
     info.fps = cap.get(cv::CAP_PROP_FPS);

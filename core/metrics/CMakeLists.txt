@@ -7,5 +7,6 @@ target_sources(aubs_core PRIVATE
   evaluation_run.cpp
   metrics_result.cpp
   metrics_run.cpp
+  dataset_sources.cpp
   video_similarity.cpp
   video_comparison_io.cpp)

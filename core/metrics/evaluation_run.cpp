@@ -2,6 +2,7 @@
 
 #include "core/io/file_error.h"
 #include "core/io/batch_loader.h"
+#include "core/io/format.h"
 
 #include <QCoreApplication>
 #include <QHash>
@@ -21,44 +22,41 @@ struct Outcome {
 // (the paper's 3,780 recordings would not all fit comfortably) and each chunk is read in parallel.
 constexpr size_t kChunk = 64;
 
+// A track of r: held in memory, else loaded by the chunk's batch (null after an error, reported).
+using TrackLookup = std::function<std::shared_ptr<const Track>(const std::shared_ptr<const Track> &inMemory,
+                                                               const QString &path, std::vector<FileFailure> &failures)>;
+
 Outcome evaluateOne(const PairedRecording &r, const QStringList &sets, const MetricOptions &options, bool keepChannels,
-                    const std::function<const LoadedTrack &(const QString &)> &loaded)
+                    const TrackLookup &trackOf)
 {
     Outcome out;
-    const LoadedTrack &gt = loaded(r.groundTruth);
-    if (!gt.ok()) {
-        if (gt.error)
-            out.failures.push_back({r.groundTruth, gt.error->toString()});
+    const std::shared_ptr<const Track> gt = trackOf(r.groundTruthTrack, r.groundTruth, out.failures);
+    if (!gt)
         return out;
-    }
     // Annotation windows replace the options' intervals (the command line refuses both at once).
-    MetricOptions windowed = options;
-    if (r.restrictToWindows) {
-        if (r.windows.empty()) {
-            out.failures.push_back({r.groundTruth, QStringLiteral("%1: no frames inside the selected annotation windows")
-                                                       .arg(r.key.text)});
-            return out;
-        }
-        windowed.align.intervals = r.windows;
+    if (r.restrictToWindows && r.windows.empty()) {
+        out.failures.push_back({r.groundTruth, QStringLiteral("%1: no frames inside the selected annotation windows")
+                                                   .arg(r.key.text)});
+        return out;
     }
     for (int s = 0; s < sets.size(); ++s) {
         const QString &path = r.predictions.value(s);
-        if (path.isEmpty())
+        const std::shared_ptr<const Track> memory = size_t(s) < r.predictionTracks.size() ? r.predictionTracks[size_t(s)] : nullptr;
+        if (path.isEmpty() && !memory)
             continue;
-        const LoadedTrack &pred = loaded(path);
-        if (!pred.ok()) {
-            if (pred.error)
-                out.failures.push_back({path, pred.error->toString()});
+        const std::shared_ptr<const Track> pred = trackOf(memory, path, out.failures);
+        if (!pred)
             continue;
-        }
+        const QString name = path.isEmpty() ? sets[s] : path;
         try {
-            RecordingMetrics m = evaluate(*gt.track, *pred.track, windowed);
+            const MetricOptions own = optionsFor(r, s, options);
+            RecordingMetrics m = evaluate(*gt, *pred, own);
             for (const auto &[label, windows] : r.labelWindows) {
                 if (windows.empty())
                     continue;
-                MetricOptions byLabel = options;
-                byLabel.align.intervals = windows;
-                const AlignedPair a = align(*gt.track, *pred.track, byLabel.align);
+                AlignOptions byLabel = own.align;
+                byLabel.intervals = windows;
+                const AlignedPair a = align(*gt, *pred, byLabel);
                 if (a.frames() > 0)
                     m.labels.push_back({label, a.frames(), pooledScores(a.groundTruth, a.prediction, options.activation)});
             }
@@ -70,7 +68,7 @@ Outcome evaluateOne(const PairedRecording &r, const QStringList &sets, const Met
                 m.channels.clear();
             out.rows.push_back(std::move(m));
         } catch (const std::invalid_argument &e) {
-            out.failures.push_back({path, QStringLiteral("%1: %2").arg(path, QString::fromUtf8(e.what()))});
+            out.failures.push_back({name, QStringLiteral("%1: %2").arg(name, QString::fromUtf8(e.what()))});
         }
     }
     return out;
@@ -92,10 +90,12 @@ RunResult evaluatePairs(const std::vector<PairedRecording> &recordings, const QS
         const size_t last = std::min(recordings.size(), first + kChunk);
         QStringList paths;
         for (size_t i = first; i < last; ++i) {
-            paths << recordings[i].groundTruth;
-            for (const QString &p : recordings[i].predictions)
-                if (!p.isEmpty())
-                    paths << p;
+            const PairedRecording &r = recordings[i];
+            if (!r.groundTruthTrack)
+                paths << r.groundTruth;
+            for (int s = 0; s < r.predictions.size(); ++s)
+                if (!r.predictions[s].isEmpty() && !(size_t(s) < r.predictionTracks.size() && r.predictionTracks[size_t(s)]))
+                    paths << r.predictions[s];
         }
         BatchLoadOptions load;
         load.jobs = jobs;
@@ -104,14 +104,22 @@ RunResult evaluatePairs(const std::vector<PairedRecording> &recordings, const QS
         QHash<QString, size_t> index;
         for (size_t i = 0; i < tracks.size(); ++i)
             index.insert(tracks[i].path, i);
-        const auto loaded = [&](const QString &path) -> const LoadedTrack & { return tracks[index.value(path)]; };
+        const TrackLookup trackOf = [&](const std::shared_ptr<const Track> &inMemory, const QString &path,
+                                        std::vector<FileFailure> &failures) -> std::shared_ptr<const Track> {
+            if (inMemory)
+                return inMemory;
+            const LoadedTrack &t = tracks[index.value(path)];
+            if (t.error)
+                failures.push_back({path, t.error->toString()});
+            return t.track;
+        };
 
         // Scoring is cheap next to reading; the same workers split it by recording.
         std::vector<Outcome> outcomes(last - first);
         std::atomic_size_t next{first};
         auto worker = [&] {
             for (size_t i = next++; i < last; i = next++)
-                outcomes[i - first] = evaluateOne(recordings[i], predictionSets, options, control.keepChannels, loaded);
+                outcomes[i - first] = evaluateOne(recordings[i], predictionSets, options, control.keepChannels, trackOf);
         };
         std::vector<std::thread> threads;
         for (int t = 1; t < std::min<int>(jobs, int(last - first)); ++t)
@@ -125,13 +133,35 @@ RunResult evaluatePairs(const std::vector<PairedRecording> &recordings, const QS
                 result.recordings.push_back(std::move(m));
             for (FileFailure &f : o.failures)
                 result.failures.push_back(std::move(f));
-            if (tracks[index.value(recordings[i].groundTruth)].cancelled)
+            if (const auto t = index.constFind(recordings[i].groundTruth); t != index.cend() && tracks[*t].cancelled)
                 result.cancelled = true;
             if (control.progress)
                 control.progress(int(i + 1), total, recordings[i].key.text);
         }
     }
     return result;
+}
+
+MetricOptions optionsFor(const PairedRecording &r, int set, const MetricOptions &options)
+{
+    MetricOptions own = options;
+    if (r.restrictToWindows)
+        own.align.intervals = r.windows;
+    if (size_t(set) < r.predictionOffsets.size())
+        own.align.predictionOffset += r.predictionOffsets[size_t(set)];
+    return own;
+}
+
+std::shared_ptr<const Track> groundTruthOf(const PairedRecording &r)
+{
+    return r.groundTruthTrack ? r.groundTruthTrack : std::make_shared<const Track>(readTrack(r.groundTruth));
+}
+
+std::shared_ptr<const Track> predictionOf(const PairedRecording &r, int set)
+{
+    if (size_t(set) < r.predictionTracks.size() && r.predictionTracks[size_t(set)])
+        return r.predictionTracks[size_t(set)];
+    return std::make_shared<const Track>(readTrack(r.predictions.value(set)));
 }
 
 }  // namespace aubs::metrics

@@ -31,7 +31,18 @@ struct RunControl {
     bool keepChannels = true;                  // per-blend-shape scores (off saves memory on huge sets)
 };
 
+// Recordings that hold their tracks in memory (PairedRecording::groundTruthTrack, ...) are scored
+// from those and their files are not read.
 RunResult evaluatePairs(const std::vector<PairedRecording> &recordings, const QStringList &predictionSets,
                         const MetricOptions &options, const RunControl &control);
+
+// The options prediction set `set` of r is scored with: r's windows replace the intervals when it
+// restricts to them, and r's offset for that prediction is added. The one place a recording's own
+// settings enter the comparison (evaluatePairs and the report's curves use it).
+MetricOptions optionsFor(const PairedRecording &r, int set, const MetricOptions &options);
+
+// r's tracks as a run compares them: those held in memory, else read from the files. Throws FileError.
+std::shared_ptr<const Track> groundTruthOf(const PairedRecording &r);
+std::shared_ptr<const Track> predictionOf(const PairedRecording &r, int set);
 
 }  // namespace aubs::metrics

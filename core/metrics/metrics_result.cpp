@@ -1,5 +1,7 @@
 #include "core/metrics/metrics_result.h"
 
+#include "core/io/atomic_write.h"
+#include "core/io/csv_table.h"
 #include "core/io/file_error.h"
 
 #include <QCoreApplication>
@@ -86,50 +88,6 @@ const QStringList &csvColumns()
         QStringLiteral("mae"), QStringLiteral("r2"), QStringLiteral("cosine"), QStringLiteral("precision"),
         QStringLiteral("recall"), QStringLiteral("ground_truth_file"), QStringLiteral("prediction_file")};
     return cols;
-}
-
-QString csvField(const QString &s)
-{
-    if (!s.contains(QLatin1Char(',')) && !s.contains(QLatin1Char('"')) && !s.contains(QLatin1Char('\n')))
-        return s;
-    QString q = s;
-    q.replace(QLatin1Char('"'), QStringLiteral("\"\""));
-    return QLatin1Char('"') + q + QLatin1Char('"');
-}
-
-QString csvNumber(double v)
-{
-    return std::isfinite(v) ? QString::number(v, 'g', 17) : QString();
-}
-
-// Splits one CSV line written by toCsv (RFC 4180 quoting).
-QStringList splitCsvLine(const QString &line)
-{
-    QStringList out;
-    QString cur;
-    bool quoted = false;
-    for (int i = 0; i < line.size(); ++i) {
-        const QChar c = line[i];
-        if (quoted) {
-            if (c == QLatin1Char('"') && i + 1 < line.size() && line[i + 1] == QLatin1Char('"')) {
-                cur += c;
-                ++i;
-            } else if (c == QLatin1Char('"')) {
-                quoted = false;
-            } else {
-                cur += c;
-            }
-        } else if (c == QLatin1Char('"')) {
-            quoted = true;
-        } else if (c == QLatin1Char(',')) {
-            out << cur;
-            cur.clear();
-        } else {
-            cur += c;
-        }
-    }
-    out << cur;
-    return out;
 }
 
 }  // namespace
@@ -321,44 +279,43 @@ MetricsResult fromJson(const QJsonObject &root, const QString &path)
 
 QString toCsv(const MetricsResult &r)
 {
-    QString out = csvColumns().join(QLatin1Char(',')) + QLatin1Char('\n');
+    QString out = csvRecord(csvColumns());
     for (const RecordingMetrics &m : r.recordings) {
-        QStringList f = {csvField(m.key.text), csvField(m.key.participant), csvField(m.key.volume),
-                         csvField(m.key.script), csvField(m.predictionSet), QString::number(m.frames),
-                         QString::number(m.groundTruthFrames), QString::number(m.predictionFrames),
-                         QString::number(m.droppedInvalid)};
+        QStringList f = {m.key.text, m.key.participant, m.key.volume, m.key.script, m.predictionSet,
+                         QString::number(m.frames), QString::number(m.groundTruthFrames),
+                         QString::number(m.predictionFrames), QString::number(m.droppedInvalid)};
         for (Metric k : kRecordingMetrics)
             f << csvNumber(metricValue(m.overall, k));
-        f << csvField(m.groundTruthPath) << csvField(m.predictionPath);
-        out += f.join(QLatin1Char(',')) + QLatin1Char('\n');
+        f << m.groundTruthPath << m.predictionPath;
+        out += csvRecord(f);
     }
     return out;
 }
 
 MetricsResult fromCsv(const QByteArray &text, const QString &path)
 {
-    const QStringList lines = QString::fromUtf8(text).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
-    if (lines.isEmpty())
+    if (text.trimmed().isEmpty())
         throw FileError(path, tr("empty file; expected the CSV header of `aubs metrics --out FILE.csv`"), 1);
-    const QStringList header = splitCsvLine(lines[0].trimmed());
+    const CsvTable table = parseCsvTable(text, path);
     std::vector<int> col;
     for (const QString &c : csvColumns()) {
-        const int i = int(header.indexOf(c));
+        const int i = table.column(c);
         if (i < 0)
             throw FileError(path, tr("missing column '%1' (expected the header of `aubs metrics --out FILE.csv`)").arg(c), 1);
         col.push_back(i);
     }
     MetricsResult r;
-    for (int ln = 1; ln < lines.size(); ++ln) {
-        const QStringList f = splitCsvLine(lines[ln].trimmed());
-        if (f.size() < header.size())
-            throw FileError(path, tr("%1 fields, expected %2").arg(f.size()).arg(header.size()), ln + 1);
+    for (size_t row = 0; row < table.rows.size(); ++row) {
+        const QStringList &f = table.rows[row];
+        const qint64 ln = table.lines[row];
+        if (f.size() < table.header.size())
+            throw FileError(path, tr("%1 fields, expected %2").arg(f.size()).arg(table.header.size()), ln);
         auto at = [&](int k) { return f[col[size_t(k)]]; };
         auto integer = [&](int k) {
             bool ok = false;
             const int v = at(k).toInt(&ok);
             if (!ok)
-                throw FileError(path, tr("'%1' is not a whole number (column %2)").arg(at(k), csvColumns()[k]), ln + 1, col[size_t(k)] + 1);
+                throw FileError(path, tr("'%1' is not a whole number (column %2)").arg(at(k), csvColumns()[k]), ln, col[size_t(k)] + 1);
             return v;
         };
         RecordingMetrics m;
@@ -373,7 +330,7 @@ MetricsResult fromCsv(const QByteArray &text, const QString &path)
             bool ok = true;
             const double d = v.isEmpty() ? kNaN : v.toDouble(&ok);
             if (!ok)
-                throw FileError(path, tr("'%1' is not a number (column %2)").arg(v, csvColumns()[9 + int(k)]), ln + 1, col[9 + k] + 1);
+                throw FileError(path, tr("'%1' is not a number (column %2)").arg(v, csvColumns()[9 + int(k)]), ln, col[9 + k] + 1);
             setMetricValue(m.overall, kRecordingMetrics[k], d);
         }
         m.overall.pearson = kNaN;
@@ -401,14 +358,9 @@ BootstrapOptions bootstrapFromSettings(const QJsonObject &settings)
 void writeResultFile(const QString &path, const MetricsResult &result, const std::vector<SetSummary> &summaries,
                      bool withShapes)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate))
-        throw FileError(path, tr("cannot write: %1").arg(f.errorString()));
-    const QByteArray data = path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)
-                                ? QJsonDocument(toJson(result, summaries, withShapes)).toJson(QJsonDocument::Indented)
-                                : toCsv(result).toUtf8();
-    if (f.write(data) != data.size())
-        throw FileError(path, tr("cannot write: %1").arg(f.errorString()));
+    writeFileAtomically(path, path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)
+                                  ? QJsonDocument(toJson(result, summaries, withShapes)).toJson(QJsonDocument::Indented)
+                                  : toCsv(result).toUtf8());
 }
 
 QString formatTable(const MetricsResult &result, const std::vector<SetSummary> &summaries)

@@ -6,11 +6,15 @@
 #include "core/metrics/metrics_result.h"
 
 #include <functional>
+#include <optional>
 
 namespace aubs::metrics {
 
 struct MetricsRequest {
     PairingInput pairing;
+    // Instead of pairing files: recordings given directly, e.g. the studio's current recording
+    // with its tracks in memory and per-prediction offsets (PairedRecording's optional fields).
+    std::optional<Pairing> paired;
     MetricOptions options;
     BootstrapOptions bootstrap;
     // Optional: sets a recording's windows (PairedRecording::restrictToWindows, labelWindows)

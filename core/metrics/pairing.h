@@ -10,6 +10,7 @@
 
 #include <QString>
 #include <QStringList>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -39,6 +40,13 @@ struct PairedRecording {
     bool restrictToWindows = false;
     std::vector<Interval> windows;
     std::vector<std::pair<QString, std::vector<Interval>>> labelWindows;
+    // Optional, from a caller that holds the recording in memory (the studio's session): the
+    // tracks as edited (a rate override re-times them), used instead of reading the files above,
+    // and each prediction's offset relative to the ground truth on the recording's clock (seconds
+    // added to its times in time mode, beside MetricOptions' own). Parallel to `predictions`.
+    std::shared_ptr<const Track> groundTruthTrack;
+    std::vector<std::shared_ptr<const Track>> predictionTracks;
+    std::vector<double> predictionOffsets;
 };
 
 struct Pairing {

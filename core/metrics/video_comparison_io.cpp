@@ -1,5 +1,6 @@
 #include "core/metrics/video_comparison_io.h"
 
+#include "core/io/csv_table.h"
 #include "core/io/file_error.h"
 
 #include <QCoreApplication>
@@ -19,11 +20,6 @@ QJsonValue number(double v)
 double numberOrInf(const QJsonValue &v)
 {
     return v.isDouble() ? v.toDouble() : std::numeric_limits<double>::infinity();
-}
-
-QString csvNumber(double v)
-{
-    return std::isfinite(v) ? QString::number(v, 'g', 17) : QStringLiteral("inf");
 }
 
 }  // namespace
@@ -89,13 +85,11 @@ VideoComparison videoComparisonFromJson(const QJsonObject &o, const QString &pat
 
 QString toCsv(const VideoComparison &c)
 {
-    QString out = QStringLiteral("frame,ssim,psnr,psnr_paper_uint8,regions,differing_area\n");
+    QString out = csvRecord({QStringLiteral("frame"), QStringLiteral("ssim"), QStringLiteral("psnr"), QStringLiteral("psnr_paper_uint8"),
+                             QStringLiteral("regions"), QStringLiteral("differing_area")});
     for (const FrameComparison &f : c.frames)
-        out += QStringLiteral("%1,%2,%3,%4,%5,%6\n")
-                   .arg(f.frame)
-                   .arg(csvNumber(f.ssim), csvNumber(f.psnr), csvNumber(f.psnrPaperUint8))
-                   .arg(f.regions)
-                   .arg(f.differingArea);
+        out += csvRecord({QString::number(f.frame), csvNumber(f.ssim), csvNumber(f.psnr), csvNumber(f.psnrPaperUint8),
+                          QString::number(f.regions), csvNumber(f.differingArea)});
     return out;
 }
 

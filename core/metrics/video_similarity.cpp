@@ -1,9 +1,9 @@
 #include "core/metrics/video_similarity.h"
 
 #include "core/io/file_error.h"
+#include "core/video/open_video.h"
 
 #include <QCoreApplication>
-#include <QFileInfo>
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
@@ -107,25 +107,14 @@ DifferenceRegions differenceRegions(const cv::Mat &ssimMap, double minArea)
 
 namespace {
 
-// FFmpeg first: it reads every container the studio meets, and other backends (GStreamer) print
-// warnings of their own for files they cannot parse.
-cv::VideoCapture openVideo(const QString &path)
-{
-    if (!QFileInfo(path).isFile())
-        throw FileError(path, tr("no such file"));
-    cv::VideoCapture v(path.toStdString(), cv::CAP_FFMPEG);
-    if (!v.isOpened())
-        v.open(path.toStdString(), cv::CAP_ANY);
-    if (!v.isOpened())
-        throw FileError(path, tr("cannot be opened as a video"));
-    return v;
-}
 
 }  // namespace
 
 VideoComparison compareVideos(const QString &pathA, const QString &pathB, const VideoComparisonOptions &o)
 {
-    cv::VideoCapture a = openVideo(pathA), b = openVideo(pathB);
+    cv::VideoCapture a, b;
+    openVideo(pathA, &a);
+    openVideo(pathB, &b);
     VideoComparison out;
     out.pathA = pathA;
     out.pathB = pathB;

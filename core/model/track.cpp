@@ -41,6 +41,14 @@ double Track::measuredRate() const
     return span > 0 ? double(m_timestamps.size() - 1) / span : 0.0;
 }
 
+double Track::frameRate() const
+{
+    if (m_nominalRate > 0)
+        return m_nominalRate;
+    const double measured = measuredRate();
+    return measured > 0 ? measured : kFallbackFrameRateHz;
+}
+
 int Track::sampleAtOrBefore(double t) const
 {
     if (m_timestamps.empty())

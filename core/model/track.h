@@ -26,6 +26,11 @@ struct SourceInfo {
     QString licence;  // when known (bundled and test data)
 };
 
+// The frame rate assumed when nothing says otherwise (a track of fewer than two samples without
+// a declared rate, an empty session): 60 Hz, the rate of the paper's ARKit captures and of plain
+// blend-shape files without a time column.
+inline constexpr double kFallbackFrameRateHz = 60.0;
+
 // What a track's channels mean; decides the default axis, colours and which computations apply.
 enum class TrackKind {
     ActionUnits,  // OpenFace output: AUxx_r intensities (0-5), AUxx_c presence, pose, gaze
@@ -68,6 +73,9 @@ public:
     void setNominalRate(double hz) { m_nominalRate = hz; }
     // (T - 1) / (t_last - t_first): the paper's "average frame rate"; 0 for fewer than 2 samples.
     double measuredRate() const;
+    // The rate frames are stepped, drawn and windowed at: nominal, else measured, else
+    // kFallbackFrameRateHz. The one frame-rate fallback of aubs.
+    double frameRate() const;
 
     // Index of the last sample whose timestamp is <= t (clamped to [0, T-1]); -1 when empty.
     int sampleAtOrBefore(double t) const;

@@ -1,3 +1,4 @@
 target_sources(aubs_core PRIVATE
   project.cpp
-  recovery.cpp)
+  recovery.cpp
+  dataset_recording.cpp)

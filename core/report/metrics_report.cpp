@@ -1,5 +1,7 @@
 #include "core/report/metrics_report.h"
 
+#include "core/io/atomic_write.h"
+#include "core/io/csv_table.h"
 #include "core/io/file_error.h"
 #include "core/io/format.h"
 #include "core/metrics/video_comparison_io.h"
@@ -9,7 +11,6 @@
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <algorithm>
@@ -184,10 +185,28 @@ void recordingSection(ReportDocument &doc, const MetricsRequest &request, const 
         return;
     }
     doc.heading(tr("Recording %1").arg(shown));
-    const Track gt = readTrack(rows.front()->groundTruthPath);
+    // The recording as the run compared it: given in memory (the studio's tracks and offsets),
+    // else read again from its files.
+    PairedRecording recording;
+    recording.key = rows.front()->key;
+    recording.groundTruth = rows.front()->groundTruthPath;
+    QStringList sets;
+    for (const RecordingMetrics *m : rows) {
+        recording.predictions << m->predictionPath;
+        sets << m->predictionSet;
+    }
+    if (request.paired)
+        for (const PairedRecording &given : request.paired->recordings)
+            if (given.key.text == shown) {
+                recording = given;
+                sets = request.paired->predictionSets;
+            }
+    const std::shared_ptr<const Track> gt = groundTruthOf(recording);
     std::vector<AlignedPair> aligned;
-    for (const RecordingMetrics *m : rows)
-        aligned.push_back(align(gt, readTrack(m->predictionPath), request.options.align));
+    for (const RecordingMetrics *m : rows) {
+        const int set = int(sets.indexOf(m->predictionSet));
+        aligned.push_back(metrics::align(*gt, *predictionOf(recording, set), optionsFor(recording, set, request.options).align));
+    }
     QStringList lines;
     for (const RecordingMetrics *m : rows)
         lines << tr("%1: RMSE %2, R² %3, precision %4, recall %5 over %6 frames")
@@ -324,10 +343,10 @@ void lagSection(ReportDocument &doc, const ReportOptions &o)
         return;
     doc.heading(tr("Lag between OpenFace and ARKit"));
     std::vector<double> lags, delays, corrs;
-    for (const LagRow &r : o.lag) {
-        lags.push_back(r.maxLag);
-        delays.push_back(r.delay);
-        corrs.push_back(r.maxCorr);
+    for (const align::LagRow &r : o.lag) {
+        lags.push_back(r.estimate.maxLag);
+        delays.push_back(r.estimate.delaySeconds);
+        corrs.push_back(r.estimate.maxCorr);
     }
     auto stats = [](std::vector<double> v) {
         std::sort(v.begin(), v.end());
@@ -473,18 +492,6 @@ void provenanceSection(ReportDocument &doc, const Provenance &p)
     doc.table(t);
 }
 
-void writeFile(const QString &path, const QByteArray &data)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(data) != data.size())
-        throw FileError(path, tr("cannot write: %1").arg(f.errorString()));
-}
-
-QString csvNumber(double v)
-{
-    return std::isfinite(v) ? QString::number(v, 'g', 17) : QString();
-}
-
 }  // namespace
 
 ReportContent buildMetricsReport(const MetricsRequest &request, const MetricsRun &run, const ReportOptions &o)
@@ -500,11 +507,13 @@ ReportContent buildMetricsReport(const MetricsRequest &request, const MetricsRun
     std::vector<std::pair<QString, QString>> files;
     QStringList seen;
     for (const RecordingMetrics &m : run.result.recordings) {
-        if (!seen.contains(m.groundTruthPath)) {
+        // A track held only in memory (never saved) has no file to hash.
+        if (!seen.contains(m.groundTruthPath) && !m.groundTruthPath.isEmpty()) {
             seen << m.groundTruthPath;
             files.emplace_back(tr("ground truth"), m.groundTruthPath);
         }
-        files.emplace_back(m.predictionSet, m.predictionPath);
+        if (!m.predictionPath.isEmpty())
+            files.emplace_back(m.predictionSet, m.predictionPath);
     }
     if (!o.lagSource.isEmpty())
         files.emplace_back(tr("lag table"), o.lagSource);
@@ -544,22 +553,22 @@ void writeReportData(const QString &folder, const MetricsRun &run, const ReportO
     writeResultFile(dir.filePath(QStringLiteral("metrics.json")), run.result, run.summaries, true);
     writeResultFile(dir.filePath(QStringLiteral("recordings.csv")), run.result, run.summaries, false);
 
-    QString shapes = QStringLiteral("key,prediction,shape,rmse,mae,r2,pearson,precision,recall,frames\n");
+    QString shapes = csvRecord({QStringLiteral("key"), QStringLiteral("prediction"), QStringLiteral("shape"), QStringLiteral("rmse"),
+                                QStringLiteral("mae"), QStringLiteral("r2"), QStringLiteral("pearson"), QStringLiteral("precision"),
+                                QStringLiteral("recall"), QStringLiteral("frames")});
     for (const RecordingMetrics &m : run.result.recordings)
         for (const ChannelScores &c : m.channels)
-            shapes += QStringList{m.key.text, m.predictionSet, c.name, csvNumber(c.scores.rmse), csvNumber(c.scores.mae),
+            shapes += csvRecord({m.key.text, m.predictionSet, c.name, csvNumber(c.scores.rmse), csvNumber(c.scores.mae),
                                   csvNumber(c.scores.r2), csvNumber(c.scores.pearson), csvNumber(c.scores.precision),
-                                  csvNumber(c.scores.recall), QString::number(c.scores.values)}
-                          .join(QLatin1Char(',')) +
-                      QLatin1Char('\n');
-    writeFile(dir.filePath(QStringLiteral("shapes.csv")), shapes.toUtf8());
+                                  csvNumber(c.scores.recall), QString::number(c.scores.values)});
+    writeFileAtomically(dir.filePath(QStringLiteral("shapes.csv")), shapes.toUtf8());
 
     QString summary = QStringLiteral("prediction,group_by,group,average,recordings,frames,rmse,mae,r2,cosine,precision,recall\n");
     auto line = [&](const QString &set, const QString &by, const QString &group, const QString &average, const Summary &s, const Scores &v) {
         QStringList f = {set, by, group, average, QString::number(s.recordings), QString::number(s.frames)};
         for (Metric m : kRecordingMetrics)
             f << csvNumber(metricValue(v, m));
-        summary += f.join(QLatin1Char(',')) + QLatin1Char('\n');
+        summary += csvRecord(f);
     };
     for (const SetSummary &s : run.summaries) {
         line(s.predictionSet, QStringLiteral("all"), QString(), QStringLiteral("paper_mean"), s.all, s.all.mean);
@@ -571,7 +580,7 @@ void writeReportData(const QString &folder, const MetricsRun &run, const ReportO
             line(s.predictionSet, g.by, g.value, QStringLiteral("frame_weighted"), g.summary, g.summary.frameWeighted);
         }
     }
-    writeFile(dir.filePath(QStringLiteral("summary.csv")), summary.toUtf8());
+    writeFileAtomically(dir.filePath(QStringLiteral("summary.csv")), summary.toUtf8());
 
     if (!run.labels.empty()) {
         QString labels = QStringLiteral("prediction,label,recordings,frames,rmse,mae,r2,cosine,precision,recall\n");
@@ -579,27 +588,18 @@ void writeReportData(const QString &folder, const MetricsRun &run, const ReportO
             QStringList f = {l.predictionSet, l.label, QString::number(l.recordings), QString::number(l.frames)};
             for (Metric m : kRecordingMetrics)
                 f << csvNumber(metricValue(l.mean, m));
-            labels += f.join(QLatin1Char(',')) + QLatin1Char('\n');
+            labels += csvRecord(f);
         }
-        writeFile(dir.filePath(QStringLiteral("labels.csv")), labels.toUtf8());
+        writeFileAtomically(dir.filePath(QStringLiteral("labels.csv")), labels.toUtf8());
     }
 
-    if (!o.lag.empty()) {
-        QString lag = QStringLiteral("participant_id,blendshape_scriptID,average_frame_rate_OF,average_frame_rate_ARKIT,n_frames_OF,"
-                                     "n_frame_ARKIT,max_lag,delay_ms,max_corr\n");
-        for (const LagRow &r : o.lag)
-            lag += QStringList{r.participant, r.recording, csvNumber(r.rateOpenFace), csvNumber(r.rateArkit),
-                               QString::number(r.framesOpenFace), QString::number(r.framesArkit), QString::number(r.maxLag),
-                               csvNumber(r.delay), csvNumber(r.maxCorr)}
-                       .join(QLatin1Char(',')) +
-                   QLatin1Char('\n');
-        writeFile(dir.filePath(QStringLiteral("lag.csv")), lag.toUtf8());
-    }
+    if (!o.lag.empty())
+        align::writeLagTable(dir.filePath(QStringLiteral("lag.csv")), o.lag);
     if (o.video) {
-        writeFile(dir.filePath(QStringLiteral("video.csv")), toCsv(*o.video).toUtf8());
-        writeFile(dir.filePath(QStringLiteral("video.json")), QJsonDocument(toJson(*o.video)).toJson());
+        writeFileAtomically(dir.filePath(QStringLiteral("video.csv")), toCsv(*o.video).toUtf8());
+        writeFileAtomically(dir.filePath(QStringLiteral("video.json")), QJsonDocument(toJson(*o.video)).toJson());
     }
-    writeFile(dir.filePath(QStringLiteral("provenance.json")), QJsonDocument(toJson(provenance)).toJson());
+    writeFileAtomically(dir.filePath(QStringLiteral("provenance.json")), QJsonDocument(toJson(provenance)).toJson());
 }
 
 }  // namespace aubs::report

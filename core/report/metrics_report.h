@@ -5,10 +5,10 @@
 // comparison when given, unpaired files, and provenance. Built as a ReportDocument (HTML here,
 // PDF outside core), with every number also written as CSV/JSON by writeReportData.
 
+#include "core/align/lag_table.h"
 #include "core/annotation/agreement.h"
 #include "core/metrics/metrics_run.h"
 #include "core/metrics/video_similarity.h"
-#include "core/report/lag_table.h"
 #include "core/report/provenance.h"
 #include "core/report/report_document.h"
 
@@ -20,7 +20,7 @@ struct ReportOptions {
     QString title = QStringLiteral("Blend-shape predictions against ground truth");
     QString recordingKey;   // recording for curves and heatmap; empty: the one with the median RMSE
     QStringList shapes;     // curves; empty: the four shapes the ground truth moves most
-    std::vector<LagRow> lag;  // empty: no lag section
+    std::vector<align::LagRow> lag;  // align::readLagTable; empty: no lag section
     QString lagSource;
     std::optional<metrics::VideoComparison> video;
     // Agreement of codings with OpenFace or between coders (`aubs agree --json` outputs).

@@ -1,7 +1,7 @@
 #pragma once
 // A report as an ordered list of blocks (headings, paragraphs, tables, figures), written as one
-// self-contained HTML file here and as a PDF by the Qt Gui writer outside core
-// (studio/cli/report_pdf.h), so both show the same content.
+// self-contained HTML file here and as a PDF by the Qt Gui writer beside core
+// (core/report/pdf/report_pdf.h), so both show the same content.
 
 #include <QString>
 #include <QStringList>

@@ -1,9 +1,8 @@
 #include "core/video/frame_decoder.h"
 
-#include "core/io/file_error.h"
 #include "core/io/video_probe.h"
+#include "core/video/open_video.h"
 
-#include <QCoreApplication>
 #include <algorithm>
 #include <cmath>
 
@@ -20,25 +19,12 @@ constexpr int kOpenCvSeekLead = 16;
 // previous keyframe costs about as much as a GOP of frames anyway).
 constexpr int kForwardWindow = 48;
 
-// The translation context of this file's messages (lupdate reads it from the macro).
-struct Text {
-    Q_DECLARE_TR_FUNCTIONS(aubs::FrameDecoder)
-};
-
-// (Opens into an out-parameter: lupdate misreads a cv::-qualified return type as a class scope.)
-void openCapture(const QString &path, cv::VideoCapture *capture)
-{
-    capture->open(path.toStdString(), cv::CAP_FFMPEG);
-    if (!capture->isOpened())
-        throw FileError(path, Text::tr("cannot open the video (FFmpeg could not read this file)"));
-}
-
 }  // namespace
 
 FrameDecoder::FrameDecoder(const QString &path, int cacheFrames)
     : m_path(path), m_info(probeVideo(path)), m_cacheSize(std::max(1, cacheFrames))
 {
-    openCapture(path, &m_capture);
+    openVideo(path, &m_capture);
 }
 
 int FrameDecoder::frameIndexAt(double seconds) const
@@ -155,7 +141,7 @@ DecodedFrame FrameDecoder::decodeTo(int index, const GiveUp &giveUp)
             const int start = attempt == 0 ? seekStart(index) : std::max(0, index - backoffs[attempt]);
             if (start == 0) {
                 m_capture.release();
-                openCapture(m_path, &m_capture);  // rewinding by reopening is exact for every codec
+                openVideo(m_path, &m_capture);  // rewinding by reopening is exact for every codec
             } else {
                 m_capture.set(cv::CAP_PROP_POS_FRAMES, double(start));
             }

@@ -7,11 +7,10 @@ add_library(aubs_studio_app STATIC
   language.cpp
   main_window.cpp
   panels.cpp
-  report_export.cpp
-  # File > Export report writes the same PDF as `aubs report`: the one implementation, shared.
-  ../cli/report_pdf.cpp)
-target_include_directories(aubs_studio_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" PRIVATE "${PROJECT_SOURCE_DIR}/studio/cli")
-target_link_libraries(aubs_studio_app PUBLIC aubs_widgets aubs_core Qt6::Widgets Qt6::Svg)
+  report_export.cpp)
+target_include_directories(aubs_studio_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# File > Export report writes the same files as `aubs report` through core/report's one writer.
+target_link_libraries(aubs_studio_app PUBLIC aubs_widgets aubs_core aubs_report_pdf Qt6::Widgets Qt6::Svg)
 target_compile_definitions(aubs_studio_app PRIVATE AUBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 qt_add_executable(aubs-studio main.cpp)

@@ -24,6 +24,17 @@
 
 namespace aubs::studio {
 
+namespace {
+
+metrics::MetricOptions metricOptions(metrics::CompareMode mode)
+{
+    metrics::MetricOptions options;
+    options.align.mode = mode;
+    return options;
+}
+
+}  // namespace
+
 ExportReportDialog::ExportReportDialog(const Session &session, std::optional<metrics::MetricsRequest> dataset,
                                        AnnotationRestriction restriction, QWidget *parent)
     : QDialog(parent), m_session(session), m_datasetRequest(std::move(dataset)), m_restriction(std::move(restriction)),
@@ -142,7 +153,8 @@ bool ExportReportDialog::start()
     if (m_dataset->isChecked() && m_datasetRequest) {
         what.request = *m_datasetRequest;
         what.request.options.align.mode = mode;
-    } else if (auto r = recordingRequest(m_session, mode, chosenRestriction(), &why)) {
+    } else if (auto r = sessionRequest(m_session, metricOptions(mode), chosenRestriction(), &why)) {
+        // The metrics panel's request: the tracks as the session holds them, each prediction's offset.
         what.request = *r;
     } else {
         m_message->setText(why);

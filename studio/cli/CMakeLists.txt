@@ -13,8 +13,7 @@ target_link_libraries(aubs PRIVATE aubs_render)
 vtk_module_autoinit(TARGETS aubs MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 # `aubs report` writes its PDF with Qt Gui/Svg (metrics helper); main makes a QGuiApplication for it.
 # Without the GUI build (no Qt Gui found) the report is HTML and data only.
-if(TARGET Qt6::Gui AND TARGET Qt6::Svg)
-  target_sources(aubs PRIVATE report_pdf.cpp)
-  target_link_libraries(aubs PRIVATE Qt6::Gui Qt6::Svg)
+if(TARGET aubs_report_pdf)
+  target_link_libraries(aubs PRIVATE aubs_report_pdf Qt6::Gui)
   target_compile_definitions(aubs PRIVATE AUBS_HAVE_PDF)
 endif()

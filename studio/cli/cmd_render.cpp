@@ -11,6 +11,7 @@
 #include "core/io/format.h"
 #include "core/render/offscreen_renderer.h"
 #include "core/render/video_output.h"
+#include "core/video/open_video.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -171,8 +172,7 @@ int run(const QStringList &args)
     if (parser.isSet(QStringLiteral("video"))) {
         if (overlay || predictionPaths.size() != 1)
             throw UsageError(QStringLiteral("--video makes the Figure 1 layout: one --side-by-side track, no --overlay"));
-        if (!video.open(QFile::encodeName(parser.value(QStringLiteral("video"))).toStdString()))
-            throw FileError(parser.value(QStringLiteral("video")), QStringLiteral("OpenCV cannot open the video"));
+        openVideo(parser.value(QStringLiteral("video")), &video);
     }
 
     const int views = std::max<int>(1, int(tracks.size()));

@@ -2,13 +2,14 @@
 
 #include "cli_support.h"
 #include "metrics_options.h"
-#ifdef AUBS_HAVE_PDF
-#include "report_pdf.h"
-#endif
 
 #include "core/io/file_error.h"
 #include "core/metrics/video_comparison_io.h"
 #include "core/report/metrics_report.h"
+#include "core/report/report_files.h"
+#ifdef AUBS_HAVE_PDF
+#include "core/report/pdf/report_pdf.h"
+#endif
 
 #include <QCoreApplication>
 #include <QDir>
@@ -78,7 +79,7 @@ int run(const QStringList &args)
         options.shapes = parser.value(QStringLiteral("shapes")).split(QLatin1Char(','), Qt::SkipEmptyParts);
     if (parser.isSet(QStringLiteral("lag"))) {
         options.lagSource = parser.value(QStringLiteral("lag"));
-        options.lag = report::readLagTable(options.lagSource);
+        options.lag = align::readLagTable(options.lagSource);
     }
     options.video = videoComparison(parser);
     for (const QString &path : parser.values(QStringLiteral("agreement"))) {
@@ -97,22 +98,15 @@ int run(const QStringList &args)
     const metrics::MetricsRun run = runMetricsFromOptions(parser, request);
     reportProblems(run.result);
     const report::ReportContent content = report::buildMetricsReport(request, run, options);
-    QFile html(out);
-    const QByteArray bytes = report::toHtml(content.document).toUtf8();
-    if (!html.open(QIODevice::WriteOnly | QIODevice::Truncate) || html.write(bytes) != bytes.size())
-        throw FileError(out, QStringLiteral("cannot write: %1").arg(html.errorString()));
-    const QFileInfo info(out);
-    const QString base = info.dir().filePath(info.completeBaseName());
-    report::writeReportData(base + QStringLiteral("-data"), run, options, content.provenance);
-    QString written = out + QStringLiteral(", ") + base + QStringLiteral("-data/");
+    report::PdfWriter pdf;
     if (!parser.isSet(QStringLiteral("no-pdf"))) {
 #ifdef AUBS_HAVE_PDF
-        writeReportPdf(content.document, base + QStringLiteral(".pdf"));
-        written += QStringLiteral(", ") + base + QStringLiteral(".pdf");
+        pdf = report::writeReportPdf;
 #else
         printError(QStringLiteral("no PDF: this aubs was built without Qt Gui (AUBS_BUILD_GUI=OFF)"));
 #endif
     }
+    const QString written = report::writeReportFiles(out, content, run, options, pdf).join(QStringLiteral(", "));
     printError(QStringLiteral("wrote %1").arg(written));
     return run.result.failures.empty() ? kExitOk : kExitBadInput;
 }

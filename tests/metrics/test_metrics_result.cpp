@@ -81,7 +81,9 @@ private slots:
     void badCsvNamesLineAndColumn()
     {
         QByteArray text = toCsv(sample(2)).toUtf8();
-        text.replace("0.80000000000000004", "zero point eight");
+        // Numbers are written shortest-exact (core/io/csv_table.h's csvNumber): precision 0.8 is "0.8".
+        text.replace(",0.8,", ",zero point eight,");
+        QVERIFY(text.contains("zero point eight"));
         try {
             fromCsv(text, "bad.csv");
             QFAIL("no error");

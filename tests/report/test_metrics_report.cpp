@@ -68,7 +68,17 @@ private slots:
     void everySectionAndSelfContained()
     {
         ReportOptions o;
-        o.lag = {{"P1", "P1_ita_high_EMOTION100_001", 57.9, 60.0, 304, 321, -19, 0.316658275, 0.928}};
+        align::LagRow lag;
+        lag.participantId = "P1";
+        lag.blendshapeScriptId = "P1_ita_high_EMOTION100_001";
+        lag.estimate.referenceRateHz = 57.9;
+        lag.estimate.targetRateHz = 60.0;
+        lag.estimate.referenceSamples = 304;
+        lag.estimate.targetSamples = 321;
+        lag.estimate.maxLag = -19;
+        lag.estimate.delaySeconds = 0.316658275;
+        lag.estimate.maxCorr = 0.928;
+        o.lag = {lag};
         o.lagSource = m_dir.filePath("gt/P1!high!EMOTION100_001.csv");  // any existing file: provenance hashes it
         const ReportContent c = buildMetricsReport(m_request, m_run, o);
         const QString html = toHtml(c.document);
@@ -133,16 +143,16 @@ private slots:
                 "082b6e2e-1998-5c3c-892f-5cef247522d6,082b6e2e-1998-5c3c-892f-5cef247522d6_ita_high_EMOTION100_001,"
                 "57.93499043977055,60.001590042136115,304,321,-19,0.316658275,0.9284598869587031\n");
         f.close();
-        const auto rows = readLagTable(path);
+        const auto rows = align::readLagTable(path);
         QCOMPARE(int(rows.size()), 1);
-        QCOMPARE(rows[0].maxLag, -19);
-        QCOMPARE(rows[0].framesArkit, 321);
-        QCOMPARE(rows[0].delay, 0.316658275);
+        QCOMPARE(rows[0].estimate.maxLag, -19);
+        QCOMPARE(rows[0].estimate.targetSamples, 321);
+        QCOMPARE(rows[0].estimate.delaySeconds, 0.316658275);
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write("max_lag,delay_ms,max_corr\n-19,x,0.9\n");
         f.close();
         try {
-            readLagTable(path);
+            align::readLagTable(path);
             QFAIL("no error");
         } catch (const FileError &e) {
             QCOMPARE(e.line(), 2);

@@ -8,6 +8,7 @@
 #include "core/project/project.h"
 #include "export_report_dialog.h"
 #include "widgets/dataset/dataset_panel.h"
+#include "widgets/metrics/metrics_panel.h"
 #include "widgets/session/session.h"
 
 #include <QCheckBox>
@@ -23,6 +24,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <cmath>
 
 using namespace aubs;
 
@@ -32,6 +34,18 @@ QString readAll(const QString &path)
 {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+}
+
+// Runs the dialog's export into out (its folder made), without the PDF, and waits for it.
+void exportWithoutPdf(studio::ExportReportDialog &dialog, const QString &out)
+{
+    dialog.pdfBox()->setChecked(false);
+    QDir().mkpath(QFileInfo(out).path());
+    dialog.outputEdit()->setText(out);
+    QSignalSpy done(&dialog, &studio::ExportReportDialog::exported);
+    QVERIFY(dialog.start());
+    QVERIFY(done.wait(60000));
+    QVERIFY2(dialog.outcome().error.isEmpty(), qPrintable(dialog.outcome().error));
 }
 
 void check(QListWidget *list, const QString &shape)
@@ -160,6 +174,64 @@ private slots:
         QCOMPARE(reportFrames({QStringLiteral("late"), QString(), false}, true, QStringLiteral("late")), 45);
     }
 
+    // Issue 20: the metrics panel and File > Export report give the same numbers, from the one
+    // request of the session: each prediction with its own offset, one of them re-timed by a rate
+    // override, in time mode (where offsets and rates change the numbers).
+    void panelAndReportAgree()
+    {
+        Session session;
+        openRecording(session, 7);
+        RecordingTrack second = readRecordingTrack(QDir(m_data.predictions).filePath("_pred_" + test::datasetKey(8) + ".csv"));
+        second.role = TrackRole::Prediction;
+        second.name = QStringLiteral("other");
+        QCOMPARE(session.addTrack(second), 2);
+        QVERIFY(session.setTrackOffset(1, 0.05));
+        QVERIFY(session.setTrackOffset(2, -0.1));
+        QVERIFY(session.setTrackRate(2, 50.0));
+
+        MetricsPanel panel(session);
+        QSignalSpy updated(&panel, &MetricsPanel::updated);
+        panel.modeBox()->setCurrentIndex(panel.modeBox()->findData(QStringLiteral("time")));
+        QVERIFY(updated.wait(10000));
+        while (updated.wait(500)) {  // the last evaluation, after every change above
+        }
+        const std::vector<metrics::RecordingMetrics> shown = panel.evaluation().results;
+        QCOMPARE(int(shown.size()), 2);
+        // The offsets and the rate matter here: without them the numbers would be other ones.
+        metrics::MetricOptions plain;
+        plain.align.mode = metrics::CompareMode::Time;
+        for (int p = 0; p < 2; ++p) {
+            const RecordingTrack &file = p == 0 ? session.track(1) : second;
+            const metrics::RecordingMetrics unshifted = metrics::evaluate(*session.track(0).track, *file.track, plain);
+            QVERIFY(unshifted.frames != shown[size_t(p)].frames || unshifted.overall.rmse != shown[size_t(p)].overall.rmse);
+        }
+
+        studio::ExportReportDialog dialog(session, std::nullopt);
+        dialog.modeBox()->setCurrentIndex(dialog.modeBox()->findData(QStringLiteral("time")));
+        exportWithoutPdf(dialog, m_dir.filePath(QStringLiteral("agree/report.html")));
+        if (QTest::currentTestFailed())
+            return;
+        const QJsonArray rows = QJsonDocument::fromJson(readAll(m_dir.filePath(QStringLiteral("agree/report-data/metrics.json"))).toUtf8())
+                                    .object()
+                                    .value(QStringLiteral("recordings"))
+                                    .toArray();
+        QCOMPARE(rows.size(), 2);
+        for (int p = 0; p < 2; ++p) {
+            const QJsonObject row = rows.at(p).toObject();
+            const metrics::RecordingMetrics &m = shown[size_t(p)];
+            QCOMPARE(row.value(QStringLiteral("prediction")).toString(), m.predictionSet);
+            QCOMPARE(row.value(QStringLiteral("frames")).toInt(), m.frames);
+            for (const auto &[name, value] : {std::pair{"rmse", m.overall.rmse}, {"mae", m.overall.mae}, {"r2", m.overall.r2},
+                                              {"precision", m.overall.precision}, {"recall", m.overall.recall}})
+                QVERIFY2(std::isnan(value) ? row.value(QLatin1String(name)).isNull()
+                                           : std::abs(row.value(QLatin1String(name)).toDouble() - value) <= 1e-12 * std::max(1.0, std::abs(value)),
+                         qPrintable(QStringLiteral("%1 %2: report %3, panel %4")
+                                        .arg(m.predictionSet, QLatin1String(name))
+                                        .arg(row.value(QLatin1String(name)).toDouble(), 0, 'g', 17)
+                                        .arg(value, 0, 'g', 17)));
+        }
+    }
+
     void datasetReportListsFailures()
     {
         Session session;
@@ -170,14 +242,10 @@ private slots:
         studio::ExportReportDialog dialog(session, panel.metricsRequest());
         QVERIFY(dialog.datasetChoice()->isEnabled());
         dialog.datasetChoice()->setChecked(true);
-        dialog.pdfBox()->setChecked(false);
         const QString out = m_dir.filePath(QStringLiteral("all/report.html"));
-        QDir().mkpath(QFileInfo(out).path());
-        dialog.outputEdit()->setText(out);
-        QSignalSpy done(&dialog, &studio::ExportReportDialog::exported);
-        QVERIFY(dialog.start());
-        QVERIFY(done.wait(60000));
-        QVERIFY2(dialog.outcome().error.isEmpty(), qPrintable(dialog.outcome().error));
+        exportWithoutPdf(dialog, out);
+        if (QTest::currentTestFailed())
+            return;
         QCOMPARE(dialog.outcome().problems.size(), 1);  // the corrupt prediction
         const QString html = readAll(out);
         QVERIFY(html.contains(QStringLiteral("<svg")));

@@ -261,7 +261,8 @@ private slots:
         // A real double-click: QTest's mouseDClick alone lacks the press the view pairs it with.
         QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, cell.center());
         QTest::mouseDClick(view->viewport(), Qt::LeftButton, {}, cell.center());
-        QVERIFY2(opened.count() == 1, qPrintable(panel->statusText() + QString::number(view->isVisible())));
+        // The files are read on a worker thread, then the project is handed over.
+        QVERIFY2(opened.count() == 1 || opened.wait(10000), qPrintable(panel->statusText() + QString::number(view->isVisible())));
 
         const Session &session = window.session();
         QCOMPARE(session.recording().key.text, test::datasetKey(2));

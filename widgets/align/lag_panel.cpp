@@ -1,5 +1,6 @@
 #include "lag_panel.h"
 
+#include "core/align/channel_pairs.h"
 #include "core/io/file_error.h"
 #include "widgets/session/session.h"
 #include "widgets/session/track_style.h"
@@ -24,27 +25,6 @@ namespace {
 
 constexpr const char *kSettingsKey = "lag";  // this panel's entry in the project's view settings
 
-// The pairs offered, the first: one AU and the blend shape that mostly shows it.
-const std::vector<align::ChannelPair> &knownPairs()
-{
-    static const std::vector<align::ChannelPair> pairs{
-        {QStringLiteral("AU26_r"), QStringLiteral("jawOpen")},
-        {QStringLiteral("AU45_r"), QStringLiteral("eyeBlinkLeft")},
-        {QStringLiteral("AU45_r"), QStringLiteral("eyeBlinkRight")},
-        {QStringLiteral("AU12_r"), QStringLiteral("mouthSmileLeft")},
-        {QStringLiteral("AU12_r"), QStringLiteral("mouthSmileRight")},
-        {QStringLiteral("AU25_r"), QStringLiteral("jawOpen")},
-        {QStringLiteral("AU01_r"), QStringLiteral("browInnerUp")},
-        {QStringLiteral("AU04_r"), QStringLiteral("browDownLeft")},
-        {QStringLiteral("AU06_r"), QStringLiteral("cheekSquintLeft")},
-        {QStringLiteral("AU14_r"), QStringLiteral("mouthDimpleLeft")},
-    };
-    return pairs;
-}
-
-// AU intensities (0-5) are divided by 5 to share the blend shapes' 0-1 axis, as the paper does.
-double displayScale(const QString &channel) { return channel.endsWith(QLatin1String("_r")) ? 0.2 : 1.0; }
-
 // The data of one channel of a session track on the clock (sample time + the track's offset).
 void setChannelData(QCPGraph *graph, const RecordingTrack &rt, const QString &channel)
 {
@@ -52,7 +32,7 @@ void setChannelData(QCPGraph *graph, const RecordingTrack &rt, const QString &ch
     const int c = rt.track ? rt.track->channelIndex(channel) : -1;
     if (c >= 0) {
         const Track &t = *rt.track;
-        const double scale = displayScale(channel);
+        const double scale = align::channelScale(channel);
         x.reserve(t.sampleCount());
         y.reserve(t.sampleCount());
         for (int i = 0; i < t.sampleCount(); ++i) {
@@ -61,12 +41,6 @@ void setChannelData(QCPGraph *graph, const RecordingTrack &rt, const QString &ch
         }
     }
     graph->setData(x, y, true);
-}
-
-double trackRate(const Track &t)
-{
-    const double measured = t.measuredRate();
-    return t.nominalRate() > 0 ? t.nominalRate() : (measured > 0 ? measured : 60.0);
 }
 
 QString formatSeconds(double s) { return QString::number(s, 'f', 4); }
@@ -314,7 +288,7 @@ void LagPanel::rebuildPairChoices()
     const int au = auTrackIndex(), bs = blendShapeTrackIndex();
     if (au >= 0 && bs >= 0) {
         const Track &a = *m_session.track(au).track, &b = *m_session.track(bs).track;
-        for (const align::ChannelPair &p : knownPairs())
+        for (const align::ChannelPair &p : align::knownChannelPairs())
             if (a.channelIndex(p.reference) >= 0 && b.channelIndex(p.target) >= 0)
                 m_pair->addItem(tr("%1 / %2").arg(p.reference, p.target), QStringList{p.reference, p.target});
     }
@@ -481,7 +455,7 @@ bool LagPanel::nudgeFrames(int frames)
         showMessage(tr("Choose a blend-shape track first."), true);
         return false;
     }
-    return nudge(frames / trackRate(*m_session.track(bs).track));
+    return nudge(frames / m_session.track(bs).track->frameRate());
 }
 
 bool LagPanel::setBlendShapeOffset(double seconds, bool mergeWithPrevious)

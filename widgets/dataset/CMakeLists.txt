@@ -1,5 +1,4 @@
 target_sources(aubs_widgets PRIVATE
-  dataset_sources.cpp
   dataset_job.cpp
   dataset_model.cpp
   dataset_filter.cpp

@@ -5,6 +5,7 @@
 #include "core/annotation/metrics_windows.h"
 #include "core/annotation/recording_windows.h"
 #include "core/io/file_error.h"
+#include "core/metrics/metrics_run.h"
 
 #include <QDirIterator>
 #include <QFileInfo>
@@ -72,23 +73,30 @@ void run(QPromise<DatasetBatch> &promise, const DatasetRequest &request, const s
             cancel->store(true);
         if (cancel->load())
             break;
-        std::vector<metrics::PairedRecording> part(
-            pairing.recordings.begin() + qsizetype(from),
-            pairing.recordings.begin() + qsizetype(std::min(pairing.recordings.size(), from + chunk)));
+        // One chunk is one run of core's runMetrics (the path every number takes), over the
+        // recordings paired above, without bootstrap intervals (the panel summarises itself).
+        metrics::MetricsRequest part;
+        part.paired = metrics::Pairing{};
+        part.paired->predictionSets = pairing.predictionSets;
+        part.paired->recordings.assign(pairing.recordings.begin() + qsizetype(from),
+                                       pairing.recordings.begin() + qsizetype(std::min(pairing.recordings.size(), from + chunk)));
+        part.options = request.options;
+        part.bootstrap.resamples = 0;
         DatasetBatch batch;
         QHash<QString, std::vector<std::pair<QString, QString>>> labelNames;  // key -> (tier, label) per window set
-        for (metrics::PairedRecording &r : part) {
+        // An unreadable .eaf is listed, and the recording is still scored (without labels).
+        part.attachWindows = [&](metrics::PairedRecording &r) {
             const QString eaf = annotations.value(r.key.text);
             if (eaf.isEmpty())
-                continue;
+                return;
             try {
                 labelNames.insert(r.key.text, attachLabelWindows(r, eaf));
             } catch (const FileError &e) {
                 batch.failures.push_back({e.path(), e.toString()});
             }
-        }
-        metrics::RunResult result = metrics::evaluatePairs(part, pairing.predictionSets, request.options, control);
-        for (metrics::RecordingMetrics &m : result.recordings) {
+        };
+        metrics::MetricsRun result = metrics::runMetrics(part, control);
+        for (metrics::RecordingMetrics &m : result.result.recordings) {
             const auto &names = labelNames[m.key.text];
             for (const metrics::LabelScores &l : m.labels) {
                 LabelMetrics lm;
@@ -103,10 +111,10 @@ void run(QPromise<DatasetBatch> &promise, const DatasetRequest &request, const s
             }
             m.labels.clear();
         }
-        batch.recordings = std::move(result.recordings);
-        batch.failures.insert(batch.failures.end(), result.failures.begin(), result.failures.end());
+        batch.recordings = std::move(result.result.recordings);
+        batch.failures.insert(batch.failures.end(), result.result.failures.begin(), result.result.failures.end());
         promise.addResult(std::move(batch));
-        promise.setProgressValue(int(from + part.size()));
+        promise.setProgressValue(int(from + part.paired->recordings.size()));
     }
 }
 

@@ -1,8 +1,8 @@
 #pragma once
-// The dataset panel's background work: find and pair the files, then score the recordings a chunk
-// at a time with core/metrics (evaluatePairs: io's batch loader, parallel, one error per file) and
-// hand each chunk to the GUI as soon as it is done, so results stream into the table while the
-// rest loads. When an ELAN file `<key>.eaf` lies in the ground-truth folder, the recording is also
+// The dataset panel's background work: find (core/metrics/dataset_sources.h) and pair the files,
+// then score the recordings a chunk at a time with core's runMetrics (io's batch loader,
+// parallel, one error per file) and hand each chunk to the GUI as soon as it is done, so results
+// stream into the table while the rest loads. When an ELAN file `<key>.eaf` lies in the ground-truth folder, the recording is also
 // scored per label of each of its interval tiers (issue 8: metrics per label).
 //
 // Runs with QtConcurrent and a QPromise: each chunk is one result of the QFuture
@@ -10,7 +10,7 @@
 // within one file read: recordings already scored are kept.
 
 #include "core/metrics/evaluation_run.h"
-#include "widgets/dataset/dataset_sources.h"
+#include "core/metrics/dataset_sources.h"
 #include "widgets/metrics/background_job.h"
 
 #include <QHash>

@@ -1,8 +1,7 @@
 #include "widgets/dataset/dataset_panel.h"
 
-#include "core/annotation/annotation_json.h"
-#include "core/annotation/eaf.h"
 #include "core/io/file_error.h"
+#include "core/project/dataset_recording.h"
 #include "widgets/dataset/dataset_filter.h"
 #include "widgets/dataset/dataset_model.h"
 #include "widgets/dataset/label_metrics_model.h"
@@ -22,6 +21,7 @@
 #include <QThread>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <map>
 
@@ -174,6 +174,16 @@ DatasetPanel::DatasetPanel(Session &session, QWidget *parent)
     m_summaryTimer.setInterval(250);
     connect(&m_summaryTimer, &QTimer::timeout, this, &DatasetPanel::updateSummary);
     connect(m_view, &QTableView::doubleClicked, this, [this](const QModelIndex &index) { openRow(index.row()); });
+    connect(&m_opening, &QFutureWatcher<Opening>::finished, this, [this] {
+        const Opening opened = m_opening.result();
+        if (opened.error) {
+            m_status->setText(opened.error->toString());
+            addProblems(tr("Could not be opened"), {opened.error->path() + QLatin1Char('\t') + opened.error->toString()});
+            return;
+        }
+        m_status->clear();
+        emit openRequested(opened.project);
+    });
 
     connect(&m_watcher, &QFutureWatcher<DatasetBatch>::resultsReadyAt, this, [this](int begin, int end) {
         for (int i = begin; i < end; ++i)
@@ -443,41 +453,25 @@ std::optional<metrics::MetricsRequest> DatasetPanel::metricsRequest() const
     return r;
 }
 
-Project DatasetPanel::projectFor(int modelRow) const
-{
-    const metrics::RecordingMetrics &m = m_model->row(modelRow);
-    const metrics::PairedRecording &pair = m_pairing->recordings.at(size_t(m_pairIndex.value(m.key.text)));
-    Project project;
-    project.recording.key = pair.key;
-    RecordingTrack gt = readRecordingTrack(pair.groundTruth);
-    gt.name = tr("ground truth");
-    gt.role = TrackRole::GroundTruth;
-    project.recording.tracks.push_back(std::move(gt));
-    for (int s = 0; s < m_pairing->predictionSets.size(); ++s) {
-        if (pair.predictions.value(s).isEmpty())
-            continue;
-        RecordingTrack p = readRecordingTrack(pair.predictions[s]);
-        p.name = m_pairing->predictionSets[s];
-        p.role = TrackRole::Prediction;
-        project.recording.tracks.push_back(std::move(p));
-    }
-    if (const QString eaf = m_annotationFiles.value(pair.key.text); !eaf.isEmpty())
-        project.annotations = annotation::toJson(annotation::readEaf(eaf));
-    return project;
-}
-
 bool DatasetPanel::openRow(int viewRow)
 {
-    if (viewRow < 0 || viewRow >= m_filter->rowCount() || !m_pairing)
+    if (viewRow < 0 || viewRow >= m_filter->rowCount() || !m_pairing || m_opening.isRunning())
         return false;
-    try {
-        emit openRequested(projectFor(m_filter->mapToSource(m_filter->index(viewRow, 0)).row()));
-        return true;
-    } catch (const FileError &e) {
-        m_status->setText(e.toString());
-        addProblems(tr("Could not be opened"), {e.path() + QLatin1Char('\t') + e.toString()});
-        return false;
-    }
+    const metrics::RecordingMetrics &m = m_model->row(m_filter->mapToSource(m_filter->index(viewRow, 0)).row());
+    const metrics::PairedRecording pair = m_pairing->recordings.at(size_t(m_pairIndex.value(m.key.text)));
+    const QStringList sets = m_pairing->predictionSets;
+    const QString eaf = m_annotationFiles.value(pair.key.text);
+    m_status->setText(tr("Opening %1…").arg(pair.key.text));
+    m_opening.setFuture(QtConcurrent::run([pair, sets, eaf] {
+        Opening out;
+        try {
+            out.project = datasetRecordingProject(pair, sets, eaf);
+        } catch (const FileError &e) {
+            out.error = e;
+        }
+        return out;
+    }));
+    return true;
 }
 
 int DatasetPanel::jobs() const

@@ -12,6 +12,7 @@
 // chunk by chunk, with a progress bar and a Cancel button, so the window stays responsive with
 // the paper's 3,780 recordings.
 
+#include "core/io/file_error.h"
 #include "core/metrics/metrics_run.h"
 #include "core/project/project.h"
 #include "widgets/dataset/dataset_job.h"
@@ -64,10 +65,9 @@ public:
     // nullopt when nothing is loaded.
     std::optional<metrics::MetricsRequest> metricsRequest() const;
 
-    // The project of one recording of the table (ground truth, every prediction set that has it,
-    // its annotations). Throws FileError when a file cannot be read.
-    Project projectFor(int modelRow) const;
-    // Opens the recording of a row of the (filtered, sorted) view: emits openRequested.
+    // Opens the recording of a row of the (filtered, sorted) view: its files are read on a worker
+    // thread (core/project/dataset_recording.h), then openRequested is emitted, or the problem
+    // listed. False when there is no such row or another recording is still being read.
     bool openRow(int viewRow);
 
     DatasetModel *model() const { return m_model; }
@@ -110,6 +110,12 @@ private:
     QString m_folder;
     DatasetJob m_job;
     QFutureWatcher<DatasetBatch> m_watcher;
+    // A recording being read for openRow.
+    struct Opening {
+        Project project;
+        std::optional<FileError> error;
+    };
+    QFutureWatcher<Opening> m_opening;
     QElapsedTimer m_clock;
     qint64 m_lastLoadMs = -1;
     bool m_running = false;

@@ -171,15 +171,15 @@ void MetricsPanel::recompute()
         return;
     }
     QString why;
-    std::optional<RecordingEvaluationInput> input = evaluationInput(m_session, options(), restriction(), &why);
-    if (!input) {
+    std::optional<metrics::MetricsRequest> request = sessionRequest(m_session, options(), restriction(), &why);
+    if (!request) {
         RecordingEvaluation none;
         none.problems << why;
         showEvaluation(none);
         return;
     }
     m_message->setText(tr("Computing…"));
-    m_watcher.setFuture(QtConcurrent::run([in = std::move(*input)] { return evaluateRecording(in); }));
+    m_watcher.setFuture(QtConcurrent::run([r = std::move(*request)] { return evaluateRecording(r); }));
 }
 
 void MetricsPanel::showEvaluation(const RecordingEvaluation &evaluation)

@@ -1,8 +1,10 @@
 #include "widgets/metrics/recording_evaluation.h"
 
 #include "core/annotation/annotation_json.h"
+#include "core/annotation/intervals.h"
 #include "core/annotation/metrics_windows.h"
 #include "core/io/file_error.h"
+#include "core/project/project.h"
 #include "widgets/session/session.h"
 
 #include <QCoreApplication>
@@ -15,15 +17,34 @@ struct Text {
     Q_DECLARE_TR_FUNCTIONS(aubs::RecordingEvaluation)
 };
 
-RecordingEvaluationInput::Source source(const RecordingTrack &t)
+// The restriction's windows on the recording's clock. Throws std::invalid_argument (unknown tier)
+// or FileError (annotations that do not read).
+annotation::IntervalList clockWindows(const Session &session, const RecordingTrack &groundTruth,
+                                      const AnnotationRestriction &restriction)
 {
-    return {t.name, t.track, t.offsetSeconds};
+    const Recording &rec = session.recording();
+    const QJsonObject &json = session.project().annotations;
+    const annotation::AnnotationSet set =
+        json.isEmpty() ? annotation::AnnotationSet{} : annotation::fromJson(json, session.projectPath());
+    annotation::LabelSelection selection{restriction.tier, {}};
+    if (!restriction.label.isEmpty())
+        selection.labels << restriction.label;
+    const std::vector<annotation::LabelSelection> none, one{selection};
+    return annotation::evaluationWindows(set, restriction.exclude ? none : one, restriction.exclude ? one : none,
+                                         rec.startTime(),
+                                         // the span's last frame lasts one period: keep it inside
+                                         rec.endTime() + annotation::samplePeriod(*groundTruth.track));
 }
 
 }  // namespace
 
-std::optional<RecordingEvaluationInput> evaluationInput(const Session &session, const metrics::MetricOptions &options,
-                                                        const AnnotationRestriction &restriction, QString *why)
+QString selectionName(const AnnotationRestriction &r)
+{
+    return r.label.isEmpty() ? r.tier : r.tier + QStringLiteral(": ") + r.label;
+}
+
+std::optional<metrics::MetricsRequest> sessionRequest(const Session &session, const metrics::MetricOptions &options,
+                                                      const AnnotationRestriction &restriction, QString *why)
 {
     const Recording &rec = session.recording();
     const RecordingTrack *gt = rec.firstOfRole(TrackRole::GroundTruth);
@@ -31,29 +52,38 @@ std::optional<RecordingEvaluationInput> evaluationInput(const Session &session, 
         *why = Text::tr("No ground-truth track: add one (or set a track's role to ground truth).");
         return std::nullopt;
     }
-    RecordingEvaluationInput in;
-    in.groundTruth = source(*gt);
-    for (const RecordingTrack *p : rec.ofRole(TrackRole::Prediction))
-        if (p->track)
-            in.predictions.push_back(source(*p));
-    if (in.predictions.empty()) {
+    metrics::Pairing pairing;
+    metrics::PairedRecording r;
+    r.key = rec.key;
+    r.groundTruth = trackPath(*gt);
+    r.groundTruthTrack = gt->track;
+    for (const RecordingTrack *p : rec.ofRole(TrackRole::Prediction)) {
+        if (!p->track)
+            continue;
+        QString name = p->name;
+        for (int i = 2; pairing.predictionSets.contains(name); ++i)
+            name = QStringLiteral("%1 (%2)").arg(p->name).arg(i);
+        pairing.predictionSets << name;
+        r.predictions << trackPath(*p);
+        r.predictionTracks.push_back(p->track);
+        // Time mode compares on the clock: the prediction shifted by its offset relative to the
+        // ground truth's. Paper mode pairs frames by index, as the paper, so offsets do not enter.
+        r.predictionOffsets.push_back(p->offsetSeconds - gt->offsetSeconds);
+    }
+    if (pairing.predictionSets.isEmpty()) {
         *why = Text::tr("No prediction track to compare with the ground truth.");
         return std::nullopt;
     }
-    in.options = options;
     if (!restriction.tier.isEmpty()) {
         try {
-            const QJsonObject &json = session.project().annotations;
-            const annotation::AnnotationSet set =
-                json.isEmpty() ? annotation::AnnotationSet{} : annotation::fromJson(json, session.projectPath());
-            annotation::LabelSelection selection{restriction.tier, {}};
-            if (!restriction.label.isEmpty())
-                selection.labels << restriction.label;
-            const std::vector<annotation::LabelSelection> none, one{selection};
-            in.windows = annotation::evaluationWindows(set, restriction.exclude ? none : one, restriction.exclude ? one : none,
-                                                       rec.startTime(),
-                                                       // the span's last frame lasts one period: keep it inside
-                                                       rec.endTime() + annotation::samplePeriod(*gt->track));
+            annotation::IntervalList windows = clockWindows(session, *gt, restriction);
+            // core/metrics takes windows on the ground truth's own clock.
+            for (auto &[start, end] : windows) {
+                start -= gt->offsetSeconds;
+                end -= gt->offsetSeconds;
+            }
+            r.restrictToWindows = true;
+            r.windows = annotation::toMetricsIntervals(windows);
         } catch (const std::invalid_argument &e) {
             *why = QString::fromUtf8(e.what());
             return std::nullopt;
@@ -61,48 +91,30 @@ std::optional<RecordingEvaluationInput> evaluationInput(const Session &session, 
             *why = e.toString();
             return std::nullopt;
         }
+        if (r.windows.empty()) {
+            *why = Text::tr("The annotation selection (%1) leaves no time to score.").arg(selectionName(restriction));
+            return std::nullopt;
+        }
     }
-    return in;
+    pairing.recordings.push_back(std::move(r));
+    metrics::MetricsRequest request;
+    request.paired = std::move(pairing);
+    request.options = options;
+    return request;
 }
 
-QString selectionName(const AnnotationRestriction &r)
-{
-    return r.label.isEmpty() ? r.tier : r.tier + QStringLiteral(": ") + r.label;
-}
-
-std::vector<metrics::Interval> groundTruthIntervals(const RecordingEvaluationInput &in)
-{
-    if (!in.windows)
-        return {};
-    annotation::IntervalList shifted;
-    for (const auto &[start, end] : *in.windows)
-        shifted.emplace_back(start - in.groundTruth.offsetSeconds, end - in.groundTruth.offsetSeconds);
-    return annotation::toMetricsIntervals(shifted);
-}
-
-RecordingEvaluation evaluateRecording(const RecordingEvaluationInput &in)
+RecordingEvaluation evaluateRecording(const metrics::MetricsRequest &request)
 {
     RecordingEvaluation out;
-    metrics::MetricOptions options = in.options;
-    if (in.windows) {
-        options.align.intervals = groundTruthIntervals(in);
-        // To core/metrics no interval means "everything": say that nothing is left instead.
-        if (options.align.intervals.empty()) {
-            out.problems << Text::tr("The annotation selection leaves no time to score.");
-            return out;
-        }
-    }
-    for (const RecordingEvaluationInput::Source &p : in.predictions) {
-        // Time mode compares on the clock: the prediction shifted by its offset relative to the
-        // ground truth's. Paper mode pairs frames by index, as the paper, so offsets do not enter.
-        options.align.predictionOffset = in.options.align.predictionOffset + p.offsetSeconds - in.groundTruth.offsetSeconds;
-        try {
-            metrics::RecordingMetrics m = metrics::evaluate(*in.groundTruth.track, *p.track, options);
-            m.predictionSet = p.name;
-            out.results.push_back(std::move(m));
-        } catch (const std::invalid_argument &e) {
-            out.problems << QStringLiteral("%1: %2").arg(p.name, QString::fromUtf8(e.what()));
-        }
+    metrics::MetricsRequest quick = request;
+    quick.bootstrap.resamples = 0;
+    try {
+        metrics::MetricsRun run = metrics::runMetrics(quick, {});
+        out.results = std::move(run.result.recordings);
+        for (const metrics::FileFailure &f : run.result.failures)
+            out.problems << f.message;
+    } catch (const FileError &e) {
+        out.problems << e.toString();
     }
     return out;
 }

@@ -385,7 +385,7 @@ double Session::frameRate() const
     for (const auto &t : m_project.recording.tracks)
         if (const double r = rateOf(t); r > 0)
             return r;
-    return 30.0;
+    return kFallbackFrameRateHz;
 }
 
 qint64 Session::frameAt(double clockTime) const

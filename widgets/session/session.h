@@ -117,7 +117,8 @@ public:
 
     // --- Time helpers (on the selected track, else the first track with a rate) ---
     double trackTime(int index, double clockTime) const { return clockTime - track(index).offsetSeconds; }
-    // The frame rate steps and frame numbers use: selected track's, else the first known, else 30.
+    // The frame rate steps and frame numbers use: selected track's, else the first known, else
+    // kFallbackFrameRateHz (core/model/track.h).
     double frameRate() const;
     // Frame number of the reference track at a clock time (may be negative before its start).
     qint64 frameAt(double clockTime) const;

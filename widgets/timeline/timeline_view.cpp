@@ -141,7 +141,7 @@ void TimelineView::paintTrack(QPainter &p, int index)
         p.fillRect(bar, fill);
         // Invalid samples (tracking lost) drawn as gaps, so a bad stretch is visible at a glance.
         if (t.track && t.track->invalidCount() > 0) {
-            const double rate = t.track->nominalRate() > 0 ? t.track->nominalRate() : 30.0;
+            const double rate = t.track->frameRate();
             for (auto [a, b] : t.track->invalidSpans()) {
                 const double xa = xOf(t.track->timeAt(a) + t.offsetSeconds);
                 const double xb = xOf(t.track->timeAt(b) + 1.0 / rate + t.offsetSeconds);

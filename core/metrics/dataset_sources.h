@@ -3,7 +3,7 @@
 // prediction set). Opening one folder finds them among its subfolders as the paper's repository
 // lays them out: a folder of `_pred_<key>.csv` files is a prediction set named after the folder,
 // and the one folder of other track files is the ground truth (whole_test_dataset beside
-// GRUNetPack_RMSELoss_whole).
+// GRUNetPack_RMSELoss_whole). Reads folders: the dataset panel runs it on its worker thread.
 
 #include "core/metrics/pairing.h"
 

@@ -1,4 +1,4 @@
-#include "widgets/dataset/dataset_sources.h"
+#include "core/metrics/dataset_sources.h"
 
 #include "core/io/file_error.h"
 

@@ -1,8 +1,10 @@
-#include "report_pdf.h"
+#include "core/report/pdf/report_pdf.h"
 
+#include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
 
-#include <QFile>
+#include <QCoreApplication>
+#include <QFileInfo>
 #include <QImage>
 #include <QPainter>
 #include <QPdfWriter>
@@ -10,7 +12,7 @@
 #include <QTextDocument>
 #include <QUrl>
 
-namespace aubs::cli {
+namespace aubs::report {
 
 namespace {
 
@@ -26,7 +28,7 @@ QImage renderSvg(const QString &svg)
     return image;
 }
 
-QString tableHtml(const report::ReportTable &t)
+QString tableHtml(const ReportTable &t)
 {
     QString h = QStringLiteral("<table border=\"0.4\" cellspacing=\"0\" cellpadding=\"2\" width=\"100%\" style=\"border-color:#bbb\"><tr>");
     for (int c = 0; c < t.header.size(); ++c)
@@ -48,16 +50,9 @@ QString tableHtml(const report::ReportTable &t)
     return h;
 }
 
-}  // namespace
-
-void writeReportPdf(const report::ReportDocument &doc, const QString &path)
+// Lays the document out on the writer's pages.
+void layOut(const ReportDocument &doc, QPdfWriter &writer)
 {
-    QFile probe(path);
-    if (!probe.open(QIODevice::WriteOnly))
-        throw FileError(path, QStringLiteral("cannot write: %1").arg(probe.errorString()));
-    probe.close();
-
-    QPdfWriter writer(path);
     writer.setPageSize(QPageSize(QPageSize::A4));
     // QTextDocument::print() lays an unpaginated document out inside a 2 cm margin of its own,
     // on top of the writer's: the writer gets none, and the figures are sized for the width
@@ -78,7 +73,7 @@ void writeReportPdf(const report::ReportDocument &doc, const QString &path)
     QString html = QStringLiteral("<h1 style=\"font-size:16pt\">%1</h1><p style=\"color:#666\">%2</p>")
                        .arg(doc.title.toHtmlEscaped(), doc.subtitle.toHtmlEscaped());
     int figure = 0;
-    auto figureHtml = [&](const report::ReportFigure &f, double widthShare) {
+    auto figureHtml = [&](const ReportFigure &f, double widthShare) {
         const QImage image = renderSvg(f.svg);
         const QString name = QStringLiteral("figure:%1").arg(figure++);
         text.addResource(QTextDocument::ImageResource, QUrl(name), image);
@@ -88,24 +83,24 @@ void writeReportPdf(const report::ReportDocument &doc, const QString &path)
             h += QStringLiteral("<br><span style=\"color:#555; font-size:7pt\">%1</span>").arg(f.caption.toHtmlEscaped());
         return h;
     };
-    for (const report::ReportBlock &b : doc.blocks) {
+    for (const ReportBlock &b : doc.blocks) {
         switch (b.kind) {
-        case report::ReportBlock::Kind::Heading:
+        case ReportBlock::Kind::Heading:
             html += QStringLiteral("<h%1 style=\"font-size:%3pt; color:#0b4f7c\">%2</h%1>")
                         .arg(b.level)
                         .arg(b.text.toHtmlEscaped())
                         .arg(b.level == 2 ? 12 : 10);
             break;
-        case report::ReportBlock::Kind::Paragraph:
+        case ReportBlock::Kind::Paragraph:
             html += QStringLiteral("<p>%1</p>").arg(b.text.toHtmlEscaped());
             break;
-        case report::ReportBlock::Kind::Table:
+        case ReportBlock::Kind::Table:
             html += tableHtml(b.table);
             break;
-        case report::ReportBlock::Kind::Figure:
+        case ReportBlock::Kind::Figure:
             html += QStringLiteral("<p>%1</p>").arg(figureHtml(b.figures.front(), 1.0));
             break;
-        case report::ReportBlock::Kind::FigureRow: {
+        case ReportBlock::Kind::FigureRow: {
             // Two per line; a row of three bar charts keeps three across (they are narrow).
             const int perLine = b.figures.size() >= 3 && b.figures.size() % 3 == 0 ? 3 : 2;
             html += QStringLiteral("<table width=\"100%\" cellspacing=\"0\" cellpadding=\"0\">");
@@ -124,4 +119,19 @@ void writeReportPdf(const report::ReportDocument &doc, const QString &path)
     text.print(&writer);
 }
 
-}  // namespace aubs::cli
+}  // namespace
+
+void writeReportPdf(const ReportDocument &doc, const QString &path)
+{
+    AtomicOutput out(path);
+    {
+        QPdfWriter writer(out.writePath());
+        layOut(doc, writer);
+    }  // the writer closes its file here
+    if (QFileInfo(out.writePath()).size() <= 0)
+        throw FileError(path, QCoreApplication::translate("aubs::report::ReportPdf", "cannot write the PDF (nothing was written to %1)")
+                                  .arg(out.writePath()));
+    out.commit();
+}
+
+}  // namespace aubs::report
