@@ -1,6 +1,7 @@
 #include "core/metrics/video_similarity.h"
 
 #include "core/io/file_error.h"
+#include "core/model/track.h"
 #include "core/video/open_video.h"
 
 #include <QCoreApplication>
@@ -171,7 +172,7 @@ VideoComparison compareVideos(const QString &pathA, const QString &pathB, const 
         if (!o.differenceVideoPath.isEmpty()) {
             if (!writer.isOpened()) {
                 writer.open(o.differenceVideoPath.toStdString(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-                            out.fps > 0 ? out.fps : 30.0, fa.size());
+                            out.fps > 0 ? out.fps : kFallbackFrameRateHz, fa.size());
                 if (!writer.isOpened())
                     throw FileError(o.differenceVideoPath, tr("cannot be written as an MPEG-4 video"));
             }

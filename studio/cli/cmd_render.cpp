@@ -115,7 +115,7 @@ int run(const QStringList &args)
     parser.addOption({QStringLiteral("camera"), QStringLiteral("front, three-quarter or profile."), QStringLiteral("PRESET"), QStringLiteral("front")});
     parser.addOption({QStringLiteral("size"), QStringLiteral("Size of each view."), QStringLiteral("WxH"), QStringLiteral("800x800")});
     parser.addOption({QStringLiteral("video"), QStringLiteral("Put this video's frame at the same time left of the avatars (the paper's Figure 1)."), QStringLiteral("FILE")});
-    parser.addOption({QStringLiteral("fps"), QStringLiteral("Frame rate of a video output (default: the track's rate)."), QStringLiteral("FPS")});
+    parser.addOption({QStringLiteral("fps"), QStringLiteral("Frame rate of a video output (default: the track's rate, else 60)."), QStringLiteral("FPS")});
     parser.addOption({QStringLiteral("out"), QStringLiteral("FILE.png, a folder (one PNG per frame) or VIDEO.mp4/.avi/.mkv."), QStringLiteral("PATH")});
     parseOrExit(parser, QStringLiteral("render"),
                 QStringLiteral("Renders the avatar offscreen (VTK, software OpenGL works) driven by a blend-shape track or by\n"
@@ -190,11 +190,9 @@ int run(const QStringList &args)
 
     cv::VideoWriter writer;
     QString codec;
-    double fps = tracks.empty() ? 30.0 : tracks.front().nominalRate();
+    double fps = tracks.empty() ? kFallbackFrameRateHz : tracks.front().frameRate();
     if (parser.isSet(QStringLiteral("fps")))
         fps = positiveDouble(parser.value(QStringLiteral("fps")), QStringLiteral("--fps"));
-    if (!(fps > 0))
-        fps = 30.0;
     if (kind == OutKind::Folder && !QDir().mkpath(out))
         throw FileError(out, QStringLiteral("cannot create the output folder"));
 
