@@ -2,9 +2,10 @@
 
 #include "core/io/file_error.h"
 #include "core/io/video_output.h"
+#include "core/model/track.h"
+#include "core/video/open_video.h"
 
 #include <QCoreApplication>
-#include <QFileInfo>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -109,26 +110,14 @@ DifferenceRegions differenceRegions(const cv::Mat &ssimMap, double minArea)
 
 namespace {
 
-// FFmpeg first: it reads every container the studio meets, and other backends (GStreamer) print
-// warnings of their own for files they cannot parse.
-// The context is spelled out: lupdate does not look up Text from a second anonymous namespace.
-cv::VideoCapture openVideo(const QString &path)
-{
-    if (!QFileInfo(path).isFile())
-        throw FileError(path, QCoreApplication::translate("aubs::metrics", "no such file"));
-    cv::VideoCapture v(path.toStdString(), cv::CAP_FFMPEG);
-    if (!v.isOpened())
-        v.open(path.toStdString(), cv::CAP_ANY);
-    if (!v.isOpened())
-        throw FileError(path, QCoreApplication::translate("aubs::metrics", "cannot be opened as a video"));
-    return v;
-}
 
 }  // namespace
 
 VideoComparison compareVideos(const QString &pathA, const QString &pathB, const VideoComparisonOptions &o)
 {
-    cv::VideoCapture a = openVideo(pathA), b = openVideo(pathB);
+    cv::VideoCapture a, b;
+    openVideo(pathA, &a);
+    openVideo(pathB, &b);
     VideoComparison out;
     out.pathA = pathA;
     out.pathB = pathB;

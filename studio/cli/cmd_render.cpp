@@ -12,6 +12,7 @@
 #include "core/render/offscreen_renderer.h"
 #include "core/io/atomic_write.h"
 #include "core/io/video_output.h"
+#include "core/video/open_video.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -132,7 +133,7 @@ int run(const QStringList &args)
     parser.addOption({QStringLiteral("framing"), QStringLiteral("face (a full-body avatar's head) or full (the whole avatar)."), QStringLiteral("face|full"), QStringLiteral("face")});
     parser.addOption({QStringLiteral("size"), QStringLiteral("Size of each view."), QStringLiteral("WxH"), QStringLiteral("800x800")});
     parser.addOption({QStringLiteral("video"), QStringLiteral("Put this video's frame at the same time left of the avatars (the paper's Figure 1)."), QStringLiteral("FILE")});
-    parser.addOption({QStringLiteral("fps"), QStringLiteral("Frame rate of a video output (default: the track's rate)."), QStringLiteral("FPS")});
+    parser.addOption({QStringLiteral("fps"), QStringLiteral("Frame rate of a video output (default: the track's rate, else 60)."), QStringLiteral("FPS")});
     parser.addOption({QStringLiteral("out"), QStringLiteral("FILE.png, a folder (one PNG per frame) or VIDEO.mp4/.avi/.mkv."), QStringLiteral("PATH")});
     parseOrExit(parser, QStringLiteral("render"),
                 QStringLiteral("Renders the avatar offscreen (VTK, software OpenGL works) driven by a blend-shape track or by\n"
@@ -198,8 +199,7 @@ int run(const QStringList &args)
     if (parser.isSet(QStringLiteral("video"))) {
         if (overlay || predictionPaths.size() != 1)
             throw UsageError(QStringLiteral("--video makes the Figure 1 layout: one --side-by-side track, no --overlay"));
-        if (!video.open(QFile::encodeName(parser.value(QStringLiteral("video"))).toStdString()))
-            throw FileError(parser.value(QStringLiteral("video")), QStringLiteral("OpenCV cannot open the video"));
+        openVideo(parser.value(QStringLiteral("video")), &video);
     }
 
     const int views = std::max<int>(1, int(tracks.size()));
@@ -216,9 +216,9 @@ int run(const QStringList &args)
     }
     renderer.setLabels(labels);
 
-    double fps = fpsOption > 0 ? fpsOption : tracks.empty() ? 30.0 : tracks.front().nominalRate();
+    double fps = fpsOption > 0 ? fpsOption : tracks.empty() ? kFallbackFrameRateHz : tracks.front().frameRate();
     if (!(fps > 0) || fps > 240)
-        fps = 30.0;
+        fps = kFallbackFrameRateHz;
     std::optional<VideoOutput> videoOut;
     if (kind == OutKind::Video)
         videoOut.emplace(out, fps);

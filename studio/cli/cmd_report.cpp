@@ -2,15 +2,16 @@
 
 #include "cli_support.h"
 #include "metrics_options.h"
-#ifdef AUBS_HAVE_PDF
-#include "report_pdf.h"
-#endif
 
 #include "core/io/atomic_write.h"
 #include "core/io/file_error.h"
 #include "core/metrics/video_comparison_io.h"
 #include "core/model/name_normaliser.h"
 #include "core/report/metrics_report.h"
+#include "core/report/report_files.h"
+#ifdef AUBS_HAVE_PDF
+#include "core/report/pdf/report_pdf.h"
+#endif
 
 #include <QCoreApplication>
 #include <QDir>
@@ -107,7 +108,7 @@ int run(const QStringList &args)
     }
     if (parser.isSet(QStringLiteral("lag"))) {
         options.lagSource = parser.value(QStringLiteral("lag"));
-        options.lag = report::readLagTable(options.lagSource);
+        options.lag = align::readLagTable(options.lagSource);
     }
     options.video = videoComparison(parser);
     for (const QString &path : parser.values(QStringLiteral("agreement"))) {
@@ -126,17 +127,15 @@ int run(const QStringList &args)
     const metrics::MetricsRun run = runMetricsFromOptions(parser, request);
     reportProblems(run.result);
     const report::ReportContent content = report::buildMetricsReport(request, run, options);
-    writeFileAtomically(out, report::toHtml(content.document).toUtf8());
-    report::writeReportData(base + QStringLiteral("-data"), run, options, content.provenance);
-    QString written = out + QStringLiteral(", ") + base + QStringLiteral("-data/");
+    report::PdfWriter pdf;
     if (!parser.isSet(QStringLiteral("no-pdf"))) {
 #ifdef AUBS_HAVE_PDF
-        writeReportPdf(content.document, base + QStringLiteral(".pdf"));
-        written += QStringLiteral(", ") + base + QStringLiteral(".pdf");
+        pdf = report::writeReportPdf;
 #else
         printError(QStringLiteral("no PDF: this aubs was built without Qt Gui (AUBS_BUILD_GUI=OFF)"));
 #endif
     }
+    const QString written = report::writeReportFiles(out, content, run, options, pdf).join(QStringLiteral(", "));
     printError(QStringLiteral("wrote %1").arg(written));
     return run.result.failures.empty() ? kExitOk : kExitBadInput;
 }

@@ -1,4 +1,4 @@
-#include "report_pdf.h"
+#include "core/report/pdf/report_pdf.h"
 
 #include "core/io/atomic_write.h"
 
@@ -10,7 +10,7 @@
 #include <QTextDocument>
 #include <QUrl>
 
-namespace aubs::cli {
+namespace aubs::report {
 
 namespace {
 
@@ -93,7 +93,7 @@ void printPdf(const report::ReportDocument &doc, QIODevice *device)
     QString html = QStringLiteral("<h1 style=\"font-size:16pt\">%1</h1><p style=\"color:#666\">%2</p>")
                        .arg(doc.title.toHtmlEscaped(), doc.subtitle.toHtmlEscaped());
     int figure = 0;
-    auto figureHtml = [&](const report::ReportFigure &f, double widthShare) {
+    auto figureHtml = [&](const ReportFigure &f, double widthShare) {
         const QImage image = renderSvg(f.svg);
         const QString name = QStringLiteral("figure:%1").arg(figure++);
         text.addResource(QTextDocument::ImageResource, QUrl(name), image);
@@ -103,21 +103,21 @@ void printPdf(const report::ReportDocument &doc, QIODevice *device)
             h += QStringLiteral("<br><span style=\"color:#555; font-size:7pt\">%1</span>").arg(f.caption.toHtmlEscaped());
         return h;
     };
-    for (const report::ReportBlock &b : doc.blocks) {
+    for (const ReportBlock &b : doc.blocks) {
         switch (b.kind) {
-        case report::ReportBlock::Kind::Heading:
+        case ReportBlock::Kind::Heading:
             html += QStringLiteral("<h%1 style=\"font-size:%3pt; color:#0b4f7c\">%2</h%1>")
                         .arg(b.level)
                         .arg(b.text.toHtmlEscaped())
                         .arg(b.level == 2 ? 12 : 10);
             break;
-        case report::ReportBlock::Kind::Paragraph:
+        case ReportBlock::Kind::Paragraph:
             html += QStringLiteral("<p>%1</p>").arg(b.text.toHtmlEscaped());
             break;
-        case report::ReportBlock::Kind::Table:
+        case ReportBlock::Kind::Table:
             html += tableHtml(b.table);
             break;
-        case report::ReportBlock::Kind::Figure:
+        case ReportBlock::Kind::Figure:
             html += QStringLiteral("<p>%1</p>").arg(figureHtml(b.figures.front(), 1.0));
             break;
         case report::ReportBlock::Kind::FigureRow: {
@@ -149,4 +149,4 @@ void writeReportPdf(const report::ReportDocument &doc, const QString &path)
     writeFileAtomically(path, pdf.data());
 }
 
-}  // namespace aubs::cli
+}  // namespace aubs::report
