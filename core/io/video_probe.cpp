@@ -4,6 +4,7 @@
 #include "core/video/open_video.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <cmath>
 #include <opencv2/videoio.hpp>
 

@@ -151,7 +151,7 @@ int record(const QStringList &args)
                      args);
     if (!parser.isSet(QStringLiteral("duration")) || !parser.isSet(QStringLiteral("out")))
         throw cli::UsageError(tr("expected --duration and --out (see --help)"));
-    const double duration = cli::positiveDouble(parser.value(QStringLiteral("duration")), QStringLiteral("--duration"));
+    const double duration = cli::number(parser.value(QStringLiteral("duration")), QStringLiteral("--duration"), {0, 86400, true, false});
     if (duration > kMaxDurationS)
         throw cli::UsageError(tr("--duration is at most %1 s, got %2").arg(kMaxDurationS).arg(duration));
     const quint16 port = portNumber(parser.value(QStringLiteral("port")), QStringLiteral("--port"));

@@ -132,7 +132,7 @@ TrainingRequest requestFrom(const QCommandLineParser &p)
     o.batchSize = intOption(p, "batch", 1);
     const QString loss = choice(p, "loss", {QStringLiteral("rmse"), QStringLiteral("mse"), QStringLiteral("l1")});
     o.loss = loss == QLatin1String("l1") ? Loss::L1 : loss == QLatin1String("mse") ? Loss::Mse : Loss::Rmse;
-    o.adam.learningRate = cli::positiveDouble(p.value(QStringLiteral("lr")), QStringLiteral("--lr"));
+    o.adam.learningRate = cli::number(p.value(QStringLiteral("lr")), QStringLiteral("--lr"), {0, 10, true, false});
     o.adam.weightDecay = doubleOption(p, "weight-decay", 0, 1);
     const QString scheduler = choice(p, "scheduler", {QStringLiteral("none"), QStringLiteral("step"), QStringLiteral("multistep"), QStringLiteral("cosine")});
     o.schedule.kind = scheduler == QLatin1String("step")        ? Schedule::Step
@@ -146,7 +146,7 @@ TrainingRequest requestFrom(const QCommandLineParser &p)
         if (!ok || o.schedule.milestones.back() < 0)
             throw cli::UsageError(tr("--milestones expects epochs separated by commas, got '%1'").arg(p.value(QStringLiteral("milestones"))));
     }
-    o.schedule.gamma = cli::positiveDouble(p.value(QStringLiteral("gamma")), QStringLiteral("--gamma"));
+    o.schedule.gamma = cli::number(p.value(QStringLiteral("gamma")), QStringLiteral("--gamma"), {0, 10, true, false});
     o.schedule.tMax = intOption(p, "t-max", 1);
     o.patience = intOption(p, "patience", 1);
     o.epochs = intOption(p, "epochs", 1);

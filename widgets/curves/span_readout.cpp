@@ -54,11 +54,17 @@ QString SpanReadout::html(const Session &session, double a, double b, const QStr
     metrics::MetricOptions options;
     options.align.mode = metrics::CompareMode::Time;
     QString why;
-    std::optional<RecordingEvaluationInput> input = evaluationInput(session, options, {}, &why);
-    if (!input)
+    std::optional<metrics::MetricsRequest> request = sessionRequest(session, options, {}, &why);
+    if (!request)
         return h + QStringLiteral("<br>") + why.toHtmlEscaped();
-    input->windows = annotation::IntervalList{{std::min(a, b), std::max(a, b)}};
-    const RecordingEvaluation evaluation = evaluateRecording(*input);
+    // The span as one window on the ground truth's own clock, as the annotation windows are given.
+    const RecordingTrack *gt = session.recording().firstOfRole(TrackRole::GroundTruth);
+    const double shift = gt ? gt->offsetSeconds : 0.0;
+    for (metrics::PairedRecording &r : request->paired->recordings) {
+        r.restrictToWindows = true;
+        r.windows = {metrics::Interval{std::min(a, b) - shift, std::max(a, b) - shift}};
+    }
+    const RecordingEvaluation evaluation = evaluateRecording(*request);
     h += QStringLiteral("<br><b>%1</b><table cellspacing=\"0\" cellpadding=\"2\"><tr><th align=\"left\">%2</th>"
                         "<th align=\"left\">%3</th><th align=\"right\">%4</th><th align=\"right\">RMSE</th>"
                         "<th align=\"right\">R²</th><th align=\"right\">MAE</th></tr>")
