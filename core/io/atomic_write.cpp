@@ -3,8 +3,10 @@
 #include "core/io/file_error.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QFileInfo>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -50,6 +52,8 @@ QString resolvedTarget(const QString &path)
     return path;
 }
 
+std::atomic<bool> replaceReadOnlyInProcess{false};
+
 mode_t currentUmask()
 {
     const mode_t mask = ::umask(0);
@@ -58,6 +62,11 @@ mode_t currentUmask()
 }
 
 }  // namespace
+
+void allowReplacingReadOnlyFiles(bool allow)
+{
+    replaceReadOnlyInProcess.store(allow);
+}
 
 QString systemErrorText(int e)
 {
@@ -79,7 +88,7 @@ AtomicOutput::AtomicOutput(QString target, const WriteOptions &options) : m_targ
             m_writePath = resolved;
             return;
         }
-        if ((st.st_mode & 0222) == 0 && !options.replaceReadOnly)
+        if ((st.st_mode & 0222) == 0 && !options.replaceReadOnly && !replaceReadOnlyInProcess.load())
             throw FileError(m_target, Text::tr("is read-only (mode %1): not replaced")
                                           .arg(QString::number(st.st_mode & 07777, 8).rightJustified(4, QLatin1Char('0'))));
         m_mode = int(st.st_mode & 07777);
@@ -161,14 +170,57 @@ bool sameFile(const QString &a, const QString &b)
     return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
+namespace {
+
+// The canonical form of a path that may not exist yet: its nearest existing ancestor resolved
+// (links included), the rest appended.
+QString canonicalOrPlanned(const QString &path)
+{
+    QFileInfo info(QFileInfo(path).absoluteFilePath());
+    QStringList rest;
+    while (!info.exists() && !info.fileName().isEmpty()) {
+        rest.prepend(info.fileName());
+        info = QFileInfo(info.absolutePath());
+    }
+    const QString base = info.canonicalFilePath();
+    if (base.isEmpty())
+        return {};
+    return rest.isEmpty() ? base : QDir::cleanPath(base + QLatin1Char('/') + rest.join(QLatin1Char('/')));
+}
+
+// Whether path lies inside folder (canonical paths: links resolved), at any depth.
+bool isInside(const QString &path, const QString &folder)
+{
+    const QString p = canonicalOrPlanned(path), f = QFileInfo(folder).canonicalFilePath();
+    return !p.isEmpty() && !f.isEmpty() && p.startsWith(f == QLatin1String("/") ? f : f + QLatin1Char('/'));
+}
+
+}  // namespace
+
 void refuseOutputOntoInputs(const QString &output, const QStringList &inputs)
 {
+    if (output.isEmpty())
+        return;
     const QString outAbs = QFileInfo(output).absoluteFilePath();
     for (const QString &input : inputs) {
         if (input.isEmpty())
             continue;
         if (sameFile(output, input) || QFileInfo(input).absoluteFilePath() == outAbs)
             throw FileError(output, Text::tr("is also an input (%1): an output never replaces an input").arg(input));
+        if (QFileInfo(input).isDir() && QFileInfo::exists(output) && isInside(output, input))
+            throw FileError(output, Text::tr("is a file inside the input folder %1: an output never replaces an input").arg(input));
+    }
+}
+
+void refuseOutputFolderOntoInputs(const QString &folder, const QStringList &inputs)
+{
+    for (const QString &input : inputs) {
+        if (input.isEmpty() || !QFileInfo::exists(input))
+            continue;
+        const bool inputIsDir = QFileInfo(input).isDir();
+        if (sameFile(folder, input) || (inputIsDir && isInside(folder, input)) || isInside(input, folder))
+            throw FileError(folder, Text::tr("is or shares an input folder (%1): its files could replace inputs; choose "
+                                       "a folder apart from the inputs").arg(input));
     }
 }
 

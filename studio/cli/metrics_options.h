@@ -9,8 +9,14 @@
 
 namespace aubs::cli {
 
+// The most resamples --bootstrap may ask for: each costs a pass over the recordings and keeps
+// its means (8 metrics x 8 bytes), so 100,000 stay within a few MB and minutes.
+constexpr int kMaxBootstrapResamples = 100000;
+
 void addMetricsOptions(QCommandLineParser &parser);
-// Throws UsageError for missing or malformed options.
+// Every path the options read (--gt, --pred, --annotations), for refuseOutputOntoInputs.
+QStringList metricsInputs(const QCommandLineParser &parser);
+// Throws UsageError for missing or malformed options, FileError when --out is one of the inputs.
 metrics::MetricsRequest metricsRequest(const QCommandLineParser &parser);
 // Runs the request with --jobs, --shard and progress on stderr.
 metrics::MetricsRun runMetricsFromOptions(const QCommandLineParser &parser, const metrics::MetricsRequest &request);
