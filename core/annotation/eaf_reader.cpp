@@ -200,7 +200,7 @@ private:
                 // Times size the frame grids of agreement and windows: bounded here, 7 days.
                 constexpr double kMaxSeconds = 7 * 24 * 3600;
                 if (*value < 0 || double(*value) * m_unit > kMaxSeconds)
-                    fail(tr("TIME_VALUE %1 is outside 0 to %2 time units (7 days)")
+                    fail(Text::tr("TIME_VALUE %1 is outside 0 to %2 time units (7 days)")
                              .arg(*value)
                              .arg(qint64(kMaxSeconds / m_unit)));
             }

@@ -47,7 +47,6 @@ VideoInfo probeVideo(const QString &path)
 
 void checkVideoComplete(const VideoInfo &info)
 {
-    const auto tr = [](const char *text) { return QCoreApplication::translate("aubs", text); };
     const QString &path = info.path;
     cv::VideoCapture cap(QFileInfo(path).absoluteFilePath().toStdString(), cv::CAP_FFMPEG);
     if (!cap.isOpened())
