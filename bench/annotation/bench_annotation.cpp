@@ -1,6 +1,8 @@
 // Figures for the annotation core at the sizes a coded study reaches: tiers of 20,000
 // annotations, overlap queries as a view scrolls, .eaf and project JSON round trips, and
 // agreement over a 30-minute take at 60 fps. Prints one line per measurement (median of runs).
+// `--read-only` parses the .eaf once and prints nothing more (for callgrind); `--events N`
+// changes the tier size (a smaller file keeps a profile short).
 
 #include "core/annotation/agreement.h"
 #include "core/annotation/annotation_json.h"
@@ -58,9 +60,11 @@ Tier randomFacsTier(const QString &name, int count, double span, unsigned seed)
 int main(int argc, char **argv)
 {
     QCoreApplication app(argc, argv);
-    const bool readOnly = argc > 1 && QByteArray(argv[1]) == "--read-only";  // for profiling the reader
+    const QStringList args = QCoreApplication::arguments();
+    const bool readOnly = args.contains(QStringLiteral("--read-only"));
+    const qsizetype eventsAt = args.indexOf(QStringLiteral("--events"));
+    const int n = eventsAt > 0 && eventsAt + 1 < args.size() ? args[eventsAt + 1].toInt() : 20000;
     const double span = 1800.0;  // a 30-minute take
-    const int n = 20000;
     std::printf("annotation bench: %d FACS events per tier over %.0f s\n", n, span);
 
     Tier built;
@@ -99,12 +103,12 @@ int main(int argc, char **argv)
     std::printf("write .eaf (2 tiers, %d)      %8.2f ms\n", set.annotationCount(),
                 medianMs(5, [&] { xml = eafBytes(set); }));
     if (readOnly) {
-        for (int i = 0; i < 5; ++i)
-            parseEaf(xml, QStringLiteral("bench.eaf"));
+        parseEaf(xml, QStringLiteral("bench.eaf"));
         return 0;
     }
-    std::printf("read .eaf (%.1f MB)             %8.2f ms\n", xml.size() / 1e6,
-                medianMs(5, [&] { parseEaf(xml, QStringLiteral("bench.eaf")); }));
+    const double readMs = medianMs(5, [&] { parseEaf(xml, QStringLiteral("bench.eaf")); });
+    std::printf("read .eaf (%.1f MB)             %8.2f ms  (%.1f MB/s)\n", xml.size() / 1e6, readMs,
+                xml.size() / 1e3 / readMs);
     QJsonObject json;
     std::printf("project JSON out                %8.2f ms\n", medianMs(5, [&] { json = toJson(set); }));
     std::printf("project JSON in                 %8.2f ms\n", medianMs(5, [&] { fromJson(json, QStringLiteral("b.aubs")); }));
