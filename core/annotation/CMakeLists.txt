@@ -5,6 +5,7 @@ target_sources(aubs_core PRIVATE
   edit.cpp
   facs.cpp
   eaf_reader.cpp
+  eaf_scanner.cpp
   eaf_writer.cpp
   tab_export.cpp
   intervals.cpp

@@ -2,6 +2,7 @@
 
 #include "core/annotation/eaf.h"
 #include "core/annotation/eaf_conventions.h"
+#include "core/annotation/eaf_scanner.h"
 #include "core/io/file_bytes.h"
 #include "core/io/file_error.h"
 
@@ -9,7 +10,6 @@
 #include <QHash>
 #include <QSet>
 #include <QXmlStreamReader>
-#include <QXmlStreamWriter>
 #include <algorithm>
 #include <functional>
 #include <optional>
@@ -43,6 +43,34 @@ struct Span {
     double start = 0, end = 0;
 };
 
+// QXmlStreamReader with EafScanner's interface: any XML, and errors with their line and column.
+class StreamReader {
+public:
+    explicit StreamReader(const QByteArray &xml) : m_reader(xml) {}
+    bool readNextStartElement() { return m_reader.readNextStartElement(); }
+    QStringView name() const { return m_reader.name(); }
+    bool hasAttr(QLatin1StringView name) const { return m_reader.attributes().hasAttribute(name); }
+    QString attr(QLatin1StringView name) const { return m_reader.attributes().value(name).toString(); }
+    template <class F>
+    void forEachAttribute(F &&f) const
+    {
+        for (const QXmlStreamAttribute &a : m_reader.attributes())
+            f(a.qualifiedName().toString(), a.value().toString());
+    }
+    QString readElementText() { return m_reader.readElementText(); }
+    void skipCurrentElement() { m_reader.skipCurrentElement(); }
+    QString captureElement() { return captureXmlElement(m_reader); }
+    qint64 lineNumber() const { return m_reader.lineNumber(); }
+    qint64 columnNumber() const { return m_reader.columnNumber(); }
+    bool hasError() const { return m_reader.hasError(); }
+    QString errorString() const { return m_reader.errorString(); }
+
+private:
+    QXmlStreamReader m_reader;
+};
+
+// Reads through Reader: EafScanner (fast, gives up on what it does not read) or StreamReader.
+template <class Reader>
 class EafParser {
 public:
     EafParser(const QByteArray &xml, QString path, QStringList *notes)
@@ -98,35 +126,14 @@ private:
             m_notes->append(text);
     }
 
-    QString attr(const char *name) const { return m_reader.attributes().value(QLatin1String(name)).toString(); }
-    bool hasAttr(const char *name) const { return m_reader.attributes().hasAttribute(QLatin1String(name)); }
+    QString attr(const char *name) const { return m_reader.attr(QLatin1StringView(name)); }
+    bool hasAttr(const char *name) const { return m_reader.hasAttr(QLatin1StringView(name)); }
 
     QString required(const char *name)
     {
         if (!hasAttr(name))
             fail(Text::tr("%1 needs the attribute %2").arg(m_reader.name(), QLatin1String(name)));
         return attr(name);
-    }
-
-    // The current element, whole, as XML text (whitespace between elements dropped: the writer
-    // indents again).
-    QString captureElement()
-    {
-        QString out;
-        QXmlStreamWriter w(&out);
-        w.writeCurrentToken(m_reader);
-        for (int depth = 1; depth > 0 && !m_reader.atEnd();) {
-            m_reader.readNext();
-            if (m_reader.isStartElement())
-                ++depth;
-            else if (m_reader.isEndElement())
-                --depth;
-            if (m_reader.isCharacters() && m_reader.isWhitespace())
-                continue;
-            w.writeCurrentToken(m_reader);
-        }
-        checkError();
-        return out;
     }
 
     void keepFragment()
@@ -138,7 +145,8 @@ private:
         const QString name = m_reader.name().toString();
         if (!known.contains(name))
             note(Text::tr("Element %1 is not part of EAF 3.0; it was kept as it is.").arg(name));
-        m_set.eaf.fragments[name].append(captureElement());
+        m_set.eaf.fragments[name].append(m_reader.captureElement());
+        checkError();
     }
 
     void readHeader()
@@ -218,17 +226,16 @@ private:
         t.column = m_reader.columnNumber();
         t.id = required("TIER_ID");
         t.type = required("LINGUISTIC_TYPE_REF");
-        for (const QXmlStreamAttribute &a : m_reader.attributes()) {
-            const QString n = a.qualifiedName().toString();
+        m_reader.forEachAttribute([&](const QString &n, const QString &value) {
             if (n == QLatin1String("PARTICIPANT"))
-                t.participant = a.value().toString();
+                t.participant = value;
             else if (n == QLatin1String("ANNOTATOR"))
-                t.annotator = a.value().toString();
+                t.annotator = value;
             else if (n == QLatin1String("PARENT_REF"))
-                t.parent = a.value().toString();
+                t.parent = value;
             else if (n != QLatin1String("TIER_ID") && n != QLatin1String("LINGUISTIC_TYPE_REF"))
-                t.extra.insert(n, a.value().toString());
-        }
+                t.extra.insert(n, value);
+        });
         while (m_reader.readNextStartElement()) {
             if (m_reader.name() != QLatin1String("ANNOTATION"))
                 fail(Text::tr("TIER holds ANNOTATION elements only, not %1").arg(m_reader.name()));
@@ -273,17 +280,16 @@ private:
     {
         LinguisticType lt;
         lt.id = required("LINGUISTIC_TYPE_ID");
-        for (const QXmlStreamAttribute &a : m_reader.attributes()) {
-            const QString n = a.qualifiedName().toString();
+        m_reader.forEachAttribute([&](const QString &n, const QString &value) {
             if (n == QLatin1String("TIME_ALIGNABLE"))
-                lt.timeAlignable = a.value() != QLatin1String("false");
+                lt.timeAlignable = value != QLatin1String("false");
             else if (n == QLatin1String("CONSTRAINTS"))
-                lt.constraint = a.value().toString();
+                lt.constraint = value;
             else if (n == QLatin1String("CONTROLLED_VOCABULARY_REF"))
-                lt.vocabulary = a.value().toString();
+                lt.vocabulary = value;
             else if (n != QLatin1String("LINGUISTIC_TYPE_ID"))
-                lt.extraAttributes.insert(n, a.value().toString());
-        }
+                lt.extraAttributes.insert(n, value);
+        });
         m_reader.skipCurrentElement();
         checkError();
         m_types.append(lt);
@@ -573,7 +579,7 @@ private:
         return m_set;
     }
 
-    QXmlStreamReader m_reader;
+    Reader m_reader;
     QString m_path;
     QStringList *m_notes;
     double m_unit = 0.001;  // seconds per time unit
@@ -589,7 +595,19 @@ private:
 
 AnnotationSet parseEaf(const QByteArray &xml, const QString &pathForErrors, QStringList *notes)
 {
-    return EafParser(xml, pathForErrors, notes).parse();
+    // QXmlStreamReader's per-character tokeniser was 80% of a read (20 MB/s); EafScanner reads
+    // the flat XML ELAN and the studio write and gives up on anything else, including every
+    // error. The document is then read again by QXmlStreamReader, whose errors name their line
+    // and column; the notes of the abandoned read are dropped.
+    const qsizetype noted = notes ? notes->size() : 0;
+    try {
+        return EafParser<EafScanner>(xml, pathForErrors, notes).parse();
+    } catch (const EafScanner::Unsupported &) {
+    } catch (const FileError &) {
+    }
+    if (notes)
+        notes->erase(notes->begin() + noted, notes->end());
+    return EafParser<StreamReader>(xml, pathForErrors, notes).parse();
 }
 
 AnnotationSet readEaf(const QString &path, QStringList *notes)
