@@ -440,10 +440,7 @@ private:
             const RawAnnotation &a = *w.a;
             Span s;
             if (a.alignable) {
-                for (const QString &slot : {a.slot1, a.slot2})
-                    if (!m_slotIndex.contains(slot))
-                        fail(Text::tr("annotation %1 refers to an unknown time slot %2").arg(a.id, slot), a.line, a.column);
-                s = {slotTime[size_t(m_slotIndex[a.slot1])], slotTime[size_t(m_slotIndex[a.slot2])]};
+                s = {slotTime[slot(a, a.slot1)], slotTime[slot(a, a.slot2)]};
                 if (s.end < s.start)
                     fail(Text::tr("annotation %1 ends before it starts").arg(a.id), a.line, a.column);
             } else {
@@ -463,6 +460,15 @@ private:
         for (auto it = where.begin(); it != where.end(); ++it)
             spanOf(it.key());
         return spans;
+    }
+
+    // The index in TIME_ORDER of a time slot annotation a refers to.
+    size_t slot(const RawAnnotation &a, const QString &id) const
+    {
+        const auto it = m_slotIndex.constFind(id);
+        if (it == m_slotIndex.constEnd())
+            fail(Text::tr("annotation %1 refers to an unknown time slot %2").arg(a.id, id), a.line, a.column);
+        return size_t(*it);
     }
 
     const LinguisticType *type(const QString &id) const

@@ -6,6 +6,7 @@
 #include <QXmlStreamReader>
 #include <QXmlStreamWriter>
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <iterator>
 
@@ -18,14 +19,35 @@ bool isSpace(char c)
     return c == ' ' || c == '\n' || c == '\t' || c == '\r';
 }
 
-bool isNameStart(char c)
+// Byte classes, by table: the scanner looks at every byte of a file of tens of MB.
+enum : uchar { kNameStart = 1, kNameChar = 2, kSuspect = 4 };
+
+constexpr std::array<uchar, 256> byteClasses()
 {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+    std::array<uchar, 256> t{};
+    for (int c = 0; c < 256; ++c) {
+        const bool start = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+        t[size_t(c)] = (start ? kNameStart | kNameChar : 0) | ((c >= '0' && c <= '9') || c == '-' || c == '.' ? kNameChar : 0) |
+                       (c < 0x20 || c == ']' || c == 0xEF ? kSuspect : 0);
+    }
+    return t;
 }
 
-bool isNameChar(char c)
+constexpr std::array<uchar, 256> kClasses = byteClasses();
+
+bool is(char c, uchar byteClass)
 {
-    return isNameStart(c) || (c >= '0' && c <= '9') || c == '-' || c == '.';
+    return kClasses[uchar(c)] & byteClass;
+}
+
+// Whether 8 bytes may hold a byte below 0x20, ']' or 0xEF, the first bytes of what
+// checkCharacters refuses (the "hasless" and "haszero" tricks of Bit Twiddling Hacks: never a
+// false "no"), so that the byte-by-byte check runs on few words.
+bool maySuspect(quint64 w)
+{
+    constexpr quint64 ones = 0x0101010101010101, highs = 0x8080808080808080;
+    const auto hasZero = [&](quint64 v) { return (v - ones) & ~v & highs; };
+    return ((w - ones * 0x20) & ~w & highs) | hasZero(w ^ (ones * ']')) | hasZero(w ^ (ones * 0xEF));
 }
 
 bool isWhitespace(QByteArrayView text)
@@ -71,8 +93,16 @@ void EafScanner::checkCharacters(QByteArrayView xml)
     const auto *d = reinterpret_cast<const uchar *>(xml.data());
     const qsizetype n = xml.size();
     for (qsizetype i = 0; i < n; ++i) {
+        if ((i & 7) == 0 && i + 8 <= n) {
+            quint64 word;
+            std::memcpy(&word, d + i, 8);
+            if (!maySuspect(word)) {
+                i += 7;
+                continue;
+            }
+        }
         const uchar c = d[i];
-        if (c >= 0x20 && c != ']' && c != 0xEF)
+        if (!(kClasses[c] & kSuspect))
             continue;
         if (c < 0x20 && c != '\t' && c != '\n' && c != '\r')
             unsupported();
@@ -108,9 +138,9 @@ void EafScanner::skipSpace()
 QLatin1StringView EafScanner::scanName()
 {
     const char *start = m_p;
-    if (m_p == m_end || !isNameStart(*m_p))
+    if (m_p == m_end || !is(*m_p, kNameStart))
         unsupported();
-    while (m_p < m_end && isNameChar(*m_p))
+    while (m_p < m_end && is(*m_p, kNameChar))
         ++m_p;
     return QLatin1StringView(start, m_p - start);
 }
@@ -224,6 +254,7 @@ void EafScanner::readAttribute(bool root)
     if (m_p < m_end && *m_p == ':') {
         ++m_p;
         scanName();
+        a.prefixed = true;
     }
     a.name = QLatin1StringView(start, m_p - start);
     skipSpace();
@@ -263,11 +294,9 @@ void EafScanner::readAttribute(bool root)
 // A prefixed attribute must use the root's declared prefix, and only on the root.
 void EafScanner::checkNamespaces(bool root)
 {
-    for (const Attribute &a : m_attributes) {
-        const qsizetype colon = a.name.indexOf(QLatin1Char(':'));
-        if (colon >= 0 && (!root || m_prefix.isEmpty() || a.name.first(colon) != m_prefix))
+    for (const Attribute &a : m_attributes)
+        if (a.prefixed && (!root || m_prefix.isEmpty() || !a.name.startsWith(m_prefix) || a.name[m_prefix.size()] != ':'))
             unsupported();
-    }
 }
 
 void EafScanner::readEndTag()

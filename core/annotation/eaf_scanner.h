@@ -55,6 +55,7 @@ private:
         QByteArrayView raw;
         QString decoded;  // when raw holds entity references
         bool hasEntities = false;
+        bool prefixed = false;  // prefix:name
     };
 
     [[noreturn]] static void unsupported() { throw Unsupported{}; }
