@@ -8,10 +8,8 @@
 
 #include <QCoreApplication>
 #include <QHash>
-#include <QSet>
 #include <QXmlStreamReader>
 #include <algorithm>
-#include <functional>
 #include <optional>
 
 namespace aubs::annotation {
@@ -23,6 +21,10 @@ struct Text {
     Q_DECLARE_TR_FUNCTIONS(aubs::annotation::Eaf)
 };
 
+struct Span {
+    double start = 0, end = 0;
+};
+
 struct RawAnnotation {
     QString id;
     bool alignable = true;
@@ -30,6 +32,7 @@ struct RawAnnotation {
     QString ref, previous;   // symbolic
     QString value;
     qint64 line = 0, column = 0;
+    Span span;  // resolved from the slots or the parent
 };
 
 struct RawTier {
@@ -37,10 +40,6 @@ struct RawTier {
     QMap<QString, QString> extra;
     std::vector<RawAnnotation> annotations;
     qint64 line = 0, column = 0;
-};
-
-struct Span {
-    double start = 0, end = 0;
 };
 
 // QXmlStreamReader with EafScanner's interface: any XML, and errors with their line and column.
@@ -389,21 +388,26 @@ private:
         return t;
     }
 
-    // Spans of every annotation by ANNOTATION_ID, symbolic ones from their parents.
-    QHash<QString, Span> annotationSpans(const std::vector<double> &slotTime)
+    // An annotation found by its ANNOTATION_ID.
+    struct Where {
+        RawAnnotation *a = nullptr;
+        int position = 0, count = 1;  // place among the symbolic siblings of one parent
+        enum { Open, InProgress, Done } state = Open;
+    };
+    using WhereById = QHash<QString, Where>;
+
+    // The span of every annotation, symbolic ones from their parents.
+    void annotationSpans(const std::vector<double> &slotTime)
     {
-        struct Where {
-            const RawTier *tier;
-            const RawAnnotation *a;
-            int position = 0, count = 1;  // place among the symbolic siblings of one parent
-        };
-        QHash<QString, Where> where;
-        for (const RawTier &t : m_tiers) {
+        WhereById where;
+        for (RawTier &t : m_tiers) {
             QHash<QString, std::vector<const RawAnnotation *>> children;  // by ANNOTATION_REF
-            for (const RawAnnotation &a : t.annotations) {
-                if (where.contains(a.id))
+            for (RawAnnotation &a : t.annotations) {
+                const qsizetype before = where.size();
+                Where &w = where[a.id];  // one lookup finds repeats and inserts
+                if (where.size() == before)
                     fail(Text::tr("annotation id %1 is used twice").arg(a.id), a.line, a.column);
-                where.insert(a.id, {&t, &a});
+                w.a = &a;
                 if (!a.alignable)
                     children[a.ref].push_back(&a);
             }
@@ -431,35 +435,32 @@ private:
                 }
             }
         }
-        QHash<QString, Span> spans;
-        QSet<QString> inProgress;
-        std::function<Span(const QString &)> spanOf = [&](const QString &id) -> Span {
-            if (const auto it = spans.constFind(id); it != spans.constEnd())
-                return *it;
-            const Where w = where.value(id);
-            const RawAnnotation &a = *w.a;
-            Span s;
-            if (a.alignable) {
-                s = {slotTime[slot(a, a.slot1)], slotTime[slot(a, a.slot2)]};
-                if (s.end < s.start)
-                    fail(Text::tr("annotation %1 ends before it starts").arg(a.id), a.line, a.column);
-            } else {
-                if (!where.contains(a.ref))
-                    fail(Text::tr("annotation %1 refers to an unknown annotation %2").arg(a.id, a.ref), a.line, a.column);
-                if (inProgress.contains(id))
-                    fail(Text::tr("annotation %1 refers to itself through its parents").arg(a.id), a.line, a.column);
-                inProgress.insert(id);
-                const Span p = spanOf(a.ref);
-                inProgress.remove(id);
-                const double step = (p.end - p.start) / w.count;
-                s = {p.start + step * w.position, p.start + step * (w.position + 1)};
-            }
-            spans.insert(id, s);
-            return s;
-        };
-        for (auto it = where.begin(); it != where.end(); ++it)
-            spanOf(it.key());
-        return spans;
+        for (Where &w : where)
+            spanOf(w, where, slotTime);
+    }
+
+    Span spanOf(Where &w, WhereById &where, const std::vector<double> &slotTime)
+    {
+        RawAnnotation &a = *w.a;
+        if (w.state == Where::Done)
+            return a.span;
+        if (a.alignable) {
+            a.span = {slotTime[slot(a, a.slot1)], slotTime[slot(a, a.slot2)]};
+            if (a.span.end < a.span.start)
+                fail(Text::tr("annotation %1 ends before it starts").arg(a.id), a.line, a.column);
+        } else {
+            const auto parent = where.find(a.ref);
+            if (parent == where.end())
+                fail(Text::tr("annotation %1 refers to an unknown annotation %2").arg(a.id, a.ref), a.line, a.column);
+            if (w.state == Where::InProgress)
+                fail(Text::tr("annotation %1 refers to itself through its parents").arg(a.id), a.line, a.column);
+            w.state = Where::InProgress;
+            const Span p = spanOf(*parent, where, slotTime);
+            const double step = (p.end - p.start) / w.count;
+            a.span = {p.start + step * w.position, p.start + step * (w.position + 1)};
+        }
+        w.state = Where::Done;
+        return a.span;
     }
 
     // The index in TIME_ORDER of a time slot annotation a refers to.
@@ -520,7 +521,7 @@ private:
     AnnotationSet resolve()
     {
         const std::vector<double> slotTime = slotTimes();
-        const QHash<QString, Span> spans = annotationSpans(slotTime);
+        annotationSpans(slotTime);
         QHash<QString, TierKind> kinds;
         applyProperties(kinds);
 
@@ -571,7 +572,7 @@ private:
             list.reserve(raw.annotations.size());
             for (const RawAnnotation &ra : raw.annotations) {
                 Annotation a = fields.value(ra.id);
-                const Span s = spans.value(ra.id);
+                const Span &s = ra.span;
                 a.start = s.start;
                 a.end = t.kind == TierKind::Point ? s.start : s.end;
                 a.label = ra.value;
