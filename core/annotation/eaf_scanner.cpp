@@ -50,6 +50,15 @@ bool maySuspect(quint64 w)
     return ((w - ones * 0x20) & ~w & highs) | hasZero(w ^ (ones * ']')) | hasZero(w ^ (ones * 0xEF));
 }
 
+// Whether the bytes at d (size left) start a control character, "]]>", U+FFFE or U+FFFF.
+bool refused(const uchar *d, qsizetype left)
+{
+    const uchar c = d[0];
+    if (c < 0x20)
+        return c != '\t' && c != '\n' && c != '\r';
+    return left >= 3 && ((c == ']' && d[1] == ']' && d[2] == '>') || (c == 0xEF && d[1] == 0xBF && (d[2] == 0xBE || d[2] == 0xBF)));
+}
+
 bool isWhitespace(QByteArrayView text)
 {
     for (char c : text)
@@ -92,23 +101,18 @@ void EafScanner::checkCharacters(QByteArrayView xml)
         unsupported();
     const auto *d = reinterpret_cast<const uchar *>(xml.data());
     const qsizetype n = xml.size();
-    for (qsizetype i = 0; i < n; ++i) {
-        if ((i & 7) == 0 && i + 8 <= n) {
-            quint64 word;
+    for (qsizetype i = 0; i < n;) {
+        quint64 word = 0;
+        if (i + 8 <= n) {
             std::memcpy(&word, d + i, 8);
             if (!maySuspect(word)) {
-                i += 7;
+                i += 8;
                 continue;
             }
         }
-        const uchar c = d[i];
-        if (!(kClasses[c] & kSuspect))
-            continue;
-        if (c < 0x20 && c != '\t' && c != '\n' && c != '\r')
-            unsupported();
-        if (i + 2 < n && ((c == ']' && d[i + 1] == ']' && d[i + 2] == '>') ||
-                          (c == 0xEF && d[i + 1] == 0xBF && (d[i + 2] == 0xBE || d[i + 2] == 0xBF))))
-            unsupported();
+        for (const qsizetype stop = std::min(i + 8, n); i < stop; ++i)
+            if ((kClasses[d[i]] & kSuspect) && refused(d + i, n - i))
+                unsupported();
     }
 }
 
