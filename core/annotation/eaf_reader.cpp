@@ -2,16 +2,14 @@
 
 #include "core/annotation/eaf.h"
 #include "core/annotation/eaf_conventions.h"
+#include "core/annotation/eaf_scanner.h"
 #include "core/io/file_bytes.h"
 #include "core/io/file_error.h"
 
 #include <QCoreApplication>
 #include <QHash>
-#include <QSet>
 #include <QXmlStreamReader>
-#include <QXmlStreamWriter>
 #include <algorithm>
-#include <functional>
 #include <optional>
 
 namespace aubs::annotation {
@@ -23,6 +21,10 @@ struct Text {
     Q_DECLARE_TR_FUNCTIONS(aubs::annotation::Eaf)
 };
 
+struct Span {
+    double start = 0, end = 0;
+};
+
 struct RawAnnotation {
     QString id;
     bool alignable = true;
@@ -30,6 +32,7 @@ struct RawAnnotation {
     QString ref, previous;   // symbolic
     QString value;
     qint64 line = 0, column = 0;
+    Span span;  // resolved from the slots or the parent
 };
 
 struct RawTier {
@@ -39,10 +42,34 @@ struct RawTier {
     qint64 line = 0, column = 0;
 };
 
-struct Span {
-    double start = 0, end = 0;
+// QXmlStreamReader with EafScanner's interface: any XML, and errors with their line and column.
+class StreamReader {
+public:
+    explicit StreamReader(const QByteArray &xml) : m_reader(xml) {}
+    bool readNextStartElement() { return m_reader.readNextStartElement(); }
+    QStringView name() const { return m_reader.name(); }
+    bool hasAttr(QLatin1StringView name) const { return m_reader.attributes().hasAttribute(name); }
+    QString attr(QLatin1StringView name) const { return m_reader.attributes().value(name).toString(); }
+    template <class F>
+    void forEachAttribute(F &&f) const
+    {
+        for (const QXmlStreamAttribute &a : m_reader.attributes())
+            f(a.qualifiedName().toString(), a.value().toString());
+    }
+    QString readElementText() { return m_reader.readElementText(); }
+    void skipCurrentElement() { m_reader.skipCurrentElement(); }
+    QString captureElement() { return captureXmlElement(m_reader); }
+    qint64 lineNumber() const { return m_reader.lineNumber(); }
+    qint64 columnNumber() const { return m_reader.columnNumber(); }
+    bool hasError() const { return m_reader.hasError(); }
+    QString errorString() const { return m_reader.errorString(); }
+
+private:
+    QXmlStreamReader m_reader;
 };
 
+// Reads through Reader: EafScanner (fast, gives up on what it does not read) or StreamReader.
+template <class Reader>
 class EafParser {
 public:
     EafParser(const QByteArray &xml, QString path, QStringList *notes)
@@ -98,35 +125,14 @@ private:
             m_notes->append(text);
     }
 
-    QString attr(const char *name) const { return m_reader.attributes().value(QLatin1String(name)).toString(); }
-    bool hasAttr(const char *name) const { return m_reader.attributes().hasAttribute(QLatin1String(name)); }
+    QString attr(const char *name) const { return m_reader.attr(QLatin1StringView(name)); }
+    bool hasAttr(const char *name) const { return m_reader.hasAttr(QLatin1StringView(name)); }
 
     QString required(const char *name)
     {
         if (!hasAttr(name))
             fail(Text::tr("%1 needs the attribute %2").arg(m_reader.name(), QLatin1String(name)));
         return attr(name);
-    }
-
-    // The current element, whole, as XML text (whitespace between elements dropped: the writer
-    // indents again).
-    QString captureElement()
-    {
-        QString out;
-        QXmlStreamWriter w(&out);
-        w.writeCurrentToken(m_reader);
-        for (int depth = 1; depth > 0 && !m_reader.atEnd();) {
-            m_reader.readNext();
-            if (m_reader.isStartElement())
-                ++depth;
-            else if (m_reader.isEndElement())
-                --depth;
-            if (m_reader.isCharacters() && m_reader.isWhitespace())
-                continue;
-            w.writeCurrentToken(m_reader);
-        }
-        checkError();
-        return out;
     }
 
     void keepFragment()
@@ -138,7 +144,8 @@ private:
         const QString name = m_reader.name().toString();
         if (!known.contains(name))
             note(Text::tr("Element %1 is not part of EAF 3.0; it was kept as it is.").arg(name));
-        m_set.eaf.fragments[name].append(captureElement());
+        m_set.eaf.fragments[name].append(m_reader.captureElement());
+        checkError();
     }
 
     void readHeader()
@@ -218,17 +225,16 @@ private:
         t.column = m_reader.columnNumber();
         t.id = required("TIER_ID");
         t.type = required("LINGUISTIC_TYPE_REF");
-        for (const QXmlStreamAttribute &a : m_reader.attributes()) {
-            const QString n = a.qualifiedName().toString();
+        m_reader.forEachAttribute([&](const QString &n, const QString &value) {
             if (n == QLatin1String("PARTICIPANT"))
-                t.participant = a.value().toString();
+                t.participant = value;
             else if (n == QLatin1String("ANNOTATOR"))
-                t.annotator = a.value().toString();
+                t.annotator = value;
             else if (n == QLatin1String("PARENT_REF"))
-                t.parent = a.value().toString();
+                t.parent = value;
             else if (n != QLatin1String("TIER_ID") && n != QLatin1String("LINGUISTIC_TYPE_REF"))
-                t.extra.insert(n, a.value().toString());
-        }
+                t.extra.insert(n, value);
+        });
         while (m_reader.readNextStartElement()) {
             if (m_reader.name() != QLatin1String("ANNOTATION"))
                 fail(Text::tr("TIER holds ANNOTATION elements only, not %1").arg(m_reader.name()));
@@ -273,17 +279,16 @@ private:
     {
         LinguisticType lt;
         lt.id = required("LINGUISTIC_TYPE_ID");
-        for (const QXmlStreamAttribute &a : m_reader.attributes()) {
-            const QString n = a.qualifiedName().toString();
+        m_reader.forEachAttribute([&](const QString &n, const QString &value) {
             if (n == QLatin1String("TIME_ALIGNABLE"))
-                lt.timeAlignable = a.value() != QLatin1String("false");
+                lt.timeAlignable = value != QLatin1String("false");
             else if (n == QLatin1String("CONSTRAINTS"))
-                lt.constraint = a.value().toString();
+                lt.constraint = value;
             else if (n == QLatin1String("CONTROLLED_VOCABULARY_REF"))
-                lt.vocabulary = a.value().toString();
+                lt.vocabulary = value;
             else if (n != QLatin1String("LINGUISTIC_TYPE_ID"))
-                lt.extraAttributes.insert(n, a.value().toString());
-        }
+                lt.extraAttributes.insert(n, value);
+        });
         m_reader.skipCurrentElement();
         checkError();
         m_types.append(lt);
@@ -383,21 +388,26 @@ private:
         return t;
     }
 
-    // Spans of every annotation by ANNOTATION_ID, symbolic ones from their parents.
-    QHash<QString, Span> annotationSpans(const std::vector<double> &slotTime)
+    // An annotation found by its ANNOTATION_ID.
+    struct Where {
+        RawAnnotation *a = nullptr;
+        int position = 0, count = 1;  // place among the symbolic siblings of one parent
+        enum { Open, InProgress, Done } state = Open;
+    };
+    using WhereById = QHash<QString, Where>;
+
+    // The span of every annotation, symbolic ones from their parents.
+    void annotationSpans(const std::vector<double> &slotTime)
     {
-        struct Where {
-            const RawTier *tier;
-            const RawAnnotation *a;
-            int position = 0, count = 1;  // place among the symbolic siblings of one parent
-        };
-        QHash<QString, Where> where;
-        for (const RawTier &t : m_tiers) {
+        WhereById where;
+        for (RawTier &t : m_tiers) {
             QHash<QString, std::vector<const RawAnnotation *>> children;  // by ANNOTATION_REF
-            for (const RawAnnotation &a : t.annotations) {
-                if (where.contains(a.id))
+            for (RawAnnotation &a : t.annotations) {
+                const qsizetype before = where.size();
+                Where &w = where[a.id];  // one lookup finds repeats and inserts
+                if (where.size() == before)
                     fail(Text::tr("annotation id %1 is used twice").arg(a.id), a.line, a.column);
-                where.insert(a.id, {&t, &a});
+                w.a = &a;
                 if (!a.alignable)
                     children[a.ref].push_back(&a);
             }
@@ -425,38 +435,41 @@ private:
                 }
             }
         }
-        QHash<QString, Span> spans;
-        QSet<QString> inProgress;
-        std::function<Span(const QString &)> spanOf = [&](const QString &id) -> Span {
-            if (const auto it = spans.constFind(id); it != spans.constEnd())
-                return *it;
-            const Where w = where.value(id);
-            const RawAnnotation &a = *w.a;
-            Span s;
-            if (a.alignable) {
-                for (const QString &slot : {a.slot1, a.slot2})
-                    if (!m_slotIndex.contains(slot))
-                        fail(Text::tr("annotation %1 refers to an unknown time slot %2").arg(a.id, slot), a.line, a.column);
-                s = {slotTime[size_t(m_slotIndex[a.slot1])], slotTime[size_t(m_slotIndex[a.slot2])]};
-                if (s.end < s.start)
-                    fail(Text::tr("annotation %1 ends before it starts").arg(a.id), a.line, a.column);
-            } else {
-                if (!where.contains(a.ref))
-                    fail(Text::tr("annotation %1 refers to an unknown annotation %2").arg(a.id, a.ref), a.line, a.column);
-                if (inProgress.contains(id))
-                    fail(Text::tr("annotation %1 refers to itself through its parents").arg(a.id), a.line, a.column);
-                inProgress.insert(id);
-                const Span p = spanOf(a.ref);
-                inProgress.remove(id);
-                const double step = (p.end - p.start) / w.count;
-                s = {p.start + step * w.position, p.start + step * (w.position + 1)};
-            }
-            spans.insert(id, s);
-            return s;
-        };
-        for (auto it = where.begin(); it != where.end(); ++it)
-            spanOf(it.key());
-        return spans;
+        for (Where &w : where)
+            spanOf(w, where, slotTime);
+    }
+
+    Span spanOf(Where &w, WhereById &where, const std::vector<double> &slotTime)
+    {
+        RawAnnotation &a = *w.a;
+        if (w.state == Where::Done)
+            return a.span;
+        if (a.alignable) {
+            a.span = {slotTime[slot(a, a.slot1)], slotTime[slot(a, a.slot2)]};
+            if (a.span.end < a.span.start)
+                fail(Text::tr("annotation %1 ends before it starts").arg(a.id), a.line, a.column);
+        } else {
+            const auto parent = where.find(a.ref);
+            if (parent == where.end())
+                fail(Text::tr("annotation %1 refers to an unknown annotation %2").arg(a.id, a.ref), a.line, a.column);
+            if (w.state == Where::InProgress)
+                fail(Text::tr("annotation %1 refers to itself through its parents").arg(a.id), a.line, a.column);
+            w.state = Where::InProgress;
+            const Span p = spanOf(*parent, where, slotTime);
+            const double step = (p.end - p.start) / w.count;
+            a.span = {p.start + step * w.position, p.start + step * (w.position + 1)};
+        }
+        w.state = Where::Done;
+        return a.span;
+    }
+
+    // The index in TIME_ORDER of a time slot annotation a refers to.
+    size_t slot(const RawAnnotation &a, const QString &id) const
+    {
+        const auto it = m_slotIndex.constFind(id);
+        if (it == m_slotIndex.constEnd())
+            fail(Text::tr("annotation %1 refers to an unknown time slot %2").arg(a.id, id), a.line, a.column);
+        return size_t(*it);
     }
 
     const LinguisticType *type(const QString &id) const
@@ -508,7 +521,7 @@ private:
     AnnotationSet resolve()
     {
         const std::vector<double> slotTime = slotTimes();
-        const QHash<QString, Span> spans = annotationSpans(slotTime);
+        annotationSpans(slotTime);
         QHash<QString, TierKind> kinds;
         applyProperties(kinds);
 
@@ -559,7 +572,7 @@ private:
             list.reserve(raw.annotations.size());
             for (const RawAnnotation &ra : raw.annotations) {
                 Annotation a = fields.value(ra.id);
-                const Span s = spans.value(ra.id);
+                const Span &s = ra.span;
                 a.start = s.start;
                 a.end = t.kind == TierKind::Point ? s.start : s.end;
                 a.label = ra.value;
@@ -573,7 +586,7 @@ private:
         return m_set;
     }
 
-    QXmlStreamReader m_reader;
+    Reader m_reader;
     QString m_path;
     QStringList *m_notes;
     double m_unit = 0.001;  // seconds per time unit
@@ -589,7 +602,19 @@ private:
 
 AnnotationSet parseEaf(const QByteArray &xml, const QString &pathForErrors, QStringList *notes)
 {
-    return EafParser(xml, pathForErrors, notes).parse();
+    // QXmlStreamReader's per-character tokeniser was 80% of a read (20 MB/s); EafScanner reads
+    // the flat XML ELAN and the studio write and gives up on anything else, including every
+    // error. The document is then read again by QXmlStreamReader, whose errors name their line
+    // and column; the notes of the abandoned read are dropped.
+    const qsizetype noted = notes ? notes->size() : 0;
+    try {
+        return EafParser<EafScanner>(xml, pathForErrors, notes).parse();
+    } catch (const EafScanner::Unsupported &) {
+    } catch (const FileError &) {
+    }
+    if (notes)
+        notes->erase(notes->begin() + noted, notes->end());
+    return EafParser<StreamReader>(xml, pathForErrors, notes).parse();
 }
 
 AnnotationSet readEaf(const QString &path, QStringList *notes)
