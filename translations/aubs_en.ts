@@ -2,6 +2,104 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
 <context>
+    <name>AudioDecoder</name>
+    <message>
+        <source>audio stream %1: cannot set up its decoder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>audio stream %1: cannot open the %2 decoder (%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>has no audio stream</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>has no audio stream %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>audio stream %1: this build of FFmpeg has no decoder for %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>audio stream %1: sample rate %2 Hz; expected 1 to %3 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>audio stream %1: %2 channels; expected 1 to %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>audio stream %1: the channel count changes from %2 to %3 mid-stream</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>audio stream %1: the sample rate changes from %2 to %3 Hz mid-stream</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>audio stream %1: cannot convert its samples to float</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>audio stream %1: sample conversion failed (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no such file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not a media file FFmpeg can open (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot read the stream headers (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>more than 4 GiB of samples: a WAV file cannot hold them; write a part of the stream instead</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>SpanReadout</name>
+    <message>
+        <source>curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>track</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Metrics of the span A–B (time mode)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pooled</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>aubs</name>
     <message>
         <source>&apos;%1&apos; (column %2) and &apos;%3&apos; (column %4) are the same blend shape %5</source>
@@ -85,14 +183,6 @@
     </message>
     <message>
         <source>rotations absent from the track written as 0: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>cannot write: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>write failed: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -228,10 +318,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>unrecognised format: expected an OpenFace, Live Link Face, blend-shape CSV, EmoTalk .npy, MediaPipe or Audio2Face file</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>unknown format</source>
         <translation type="unfinished"></translation>
     </message>
@@ -316,10 +402,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>expected a positive number &apos;fps&apos; (the take&apos;s timecode rate)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>no &apos;Timecode&apos; column: not a Live Link Face CSV</source>
         <translation type="unfinished"></translation>
     </message>
@@ -364,15 +446,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>frame number %1 does not exist at the %2 fps of %3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>frame number %1 is above any timecode rate (at most 120 fps)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>timecode rate %1 fps inferred from the largest frame number %2 (no take.json)%3</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -533,6 +607,90 @@
     </message>
     <message>
         <source>%1; the file has the tiers: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>text after the closing quote of field %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the quote opened in field %1 is never closed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; in column &apos;%2&apos; is outside float32 range (magnitude at most 3.4e38)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unrecognised format: expected an OpenFace, Live Link Face, blend-shape CSV, EmoTalk .npy, MediaPipe or Audio2Face file, or a raw Live Link Face capture</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is a device, not a file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the pipe (FIFO) gave no data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a whole number (%1), found &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected KIND,index,timestamp,timescale,... (at least 4 fields), found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected blend-shape row index %1, found %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected the timescale %1 of the first row (a positive number), found %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>timestamp is earlier than the previous row&apos;s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>take.json ignored: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame_log.csv ignored: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has no positive &apos;videoTargetFrameRate&apos;: timecode rate inferred</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ignored: its %2 fps has no frame number %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>timecode rate %1 fps inferred from the largest frame number %2%3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (no take.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>row times from the host clock in %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ignored: %2 blend-shape lines for %3 rows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the container promises %1 frames but none can be read: the file is damaged or truncated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the container promises %1 frames but only the first %2 can be read: the file is truncated</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -737,10 +895,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Cannot write %1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>List</source>
         <translation type="unfinished"></translation>
     </message>
@@ -836,6 +990,76 @@
         <source>is also an input (%1): an output never replaces an input</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>is a file inside the input folder %1: an output never replaces an input</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is or shares an input folder (%1): its files could replace inputs; choose a folder apart from the inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::AudioPanel</name>
+    <message>
+        <source>Mute</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Volume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the waveform shows the first %1 hours</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no video with audio in the recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>has no audio stream</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Silent: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reading the audio ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reading the audio ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 Hz, %2 s, starts %3 ms after the video</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::AudioPlayer</name>
+    <message>
+        <source>no audio output device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no audio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>muted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>muted: speed outside %1x-%2x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the audio device cannot play %1 Hz float</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>aubs::AvatarPanel</name>
@@ -865,6 +1089,30 @@
     </message>
     <message>
         <source>This avatar has no %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Avatar…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show another glTF avatar (.glb, .gltf): a head or a full-body figure, framed on its face</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open an avatar</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>glTF avatars (*.glb *.gltf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Whole figure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame the whole avatar instead of its face</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -958,6 +1206,26 @@
     </message>
     <message>
         <source>Hide %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 − ground truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set cursor A here (Shift+click)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set cursor B here (Ctrl+click)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clear the A/B cursors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show prediction − ground truth on %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1157,10 +1425,6 @@ Predictions: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>ground truth</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Could not be opened</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1176,6 +1440,17 @@ Predictions: %2</source>
         <source>Prediction folder</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::DatasetRecording</name>
+    <message>
+        <source>ground truth</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>aubs::DatasetSources</name>
@@ -1185,13 +1460,6 @@ Predictions: %2</source>
     </message>
     <message>
         <source>expected one ground-truth folder and prediction folders (files named _pred_&lt;key&gt;) beside it; found %1 ground-truth and %2 prediction folders. Choose the folders one by one instead.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>aubs::FrameDecoder</name>
-    <message>
-        <source>cannot open the video (FFmpeg could not read this file)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1342,6 +1610,145 @@ Predictions: %2</source>
     </message>
 </context>
 <context>
+    <name>aubs::LivePanel</name>
+    <message>
+        <source>Address to listen on: 0.0.0.0 for every IPv4 address, :: for IPv6 too, 127.0.0.1 for this machine only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Listen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>take folder (created; default: a new folder in Documents/aubs-takes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>camera: /dev/video0, a video file as a stand-in, or empty for none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>microphone</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record the default audio input beside the take.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Subject</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Packets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lost</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Repeated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Out of order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stream</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Take</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Audio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>phone %1 (%2) from %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unfinished take recovered: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopped listening</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not an IPv4 or IPv6 address</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>listening on %1 port %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recording without the camera: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recording without the microphone: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recording into %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>audio: %1 s in %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>take stopped: no sample arrived</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>take added to the session, its project saved as %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop listening</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop (%1 rows)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (silent)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 datagrams, none refused</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 datagrams, %2 refused; last: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>aubs::MetricHeader</name>
     <message>
         <source>RMSE</source>
@@ -1428,6 +1835,41 @@ Predictions: %2</source>
     </message>
     <message>
         <source>(none: the whole recording)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::MicrophoneRecorder</name>
+    <message>
+        <source>cannot create the folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no microphone (no audio input device)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the microphone %1 records no 16-bit PCM</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the microphone %1 does not start (error %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2; audio stopped, the take goes on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the microphone failed (error %1): audio stopped, the take goes on</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1574,10 +2016,6 @@ Predictions: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>cannot write: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>invalid JSON at byte %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1597,7 +2035,7 @@ Predictions: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The annotation selection leaves no time to score.</source>
+        <source>The annotation selection (%1) leaves no time to score.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1613,10 +2051,6 @@ Predictions: %2</source>
     </message>
     <message>
         <source>cannot take the recovery lock</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>cannot write the recovery file: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1836,6 +2270,172 @@ Predictions: %2</source>
     </message>
 </context>
 <context>
+    <name>aubs::TrainingPanel</name>
+    <message>
+        <source>Start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>corrected pairs (aubs lag --export-aligned DIR)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Folder of corrected pairs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the paper&apos;s (random_split, seed 42)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>by participant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>custom</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Split</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preset (Table 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hidden</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>batch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>patience</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>epochs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Network</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loss</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lr</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>scheduler</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Training</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MODEL.pth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>epoch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loss (summed over a batch)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>train</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>validation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>per batch (smoothed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>best epoch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A training is running.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the data folder and the output first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reading the data…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelled; the last finished epoch is kept in %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Done: epoch %1 kept; test (%2 recordings) R² %3, RMSE %4, precision %5, recall %6. Wrote %7.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelled while reading the data.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paused (between batches).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Training…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Epoch %1 of at most %2: train %3, validation %4, best epoch %5; at most %6 s left (early stopping may end sooner).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::VideoOutput</name>
+    <message>
+        <source>no video encoder (avc1, mp4v, MJPG) could open the file for writing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write: the finished video holds %1 of the %2 frames written (the disk may be full)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>aubs::VideoWidget</name>
     <message>
         <source>No video: drop an mp4, mkv, avi, wmv or mov file here</source>
@@ -1937,6 +2537,17 @@ Predictions: %2</source>
     </message>
     <message>
         <source>OpenGL is not available here: the avatar cannot be drawn.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::align</name>
+    <message>
+        <source>no column &apos;%1&apos;; expected the lag table of `aubs lag --out` (max_lag, delay_ms, max_corr, ...)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a number in column &apos;%1&apos;</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2170,7 +2781,7 @@ Predictions: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>cannot write: %1</source>
+        <source>TIME_VALUE %1 is outside 0 to %2 time units (7 days)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2224,6 +2835,22 @@ Predictions: %2</source>
         <source>render the avatar offscreen (not built in: headless build)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>speech loudness (RMS, EBU R128) and voice activity of a video&apos;s audio; decoded WAV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live Link Face stream: replay a capture, record a take</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the paper&apos;s train/validation/test split of a data set (PyTorch&apos;s, exactly)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>train the paper&apos;s GRUNetPack (PyTorch-exact) and evaluate it on the test split</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>aubs::cli::Main</name>
@@ -2252,15 +2879,11 @@ Exit codes: 0 success, 1 internal failure, 2 bad input or usage.
 <context>
     <name>aubs::cli::Support</name>
     <message>
-        <source>--jobs expects a whole number of at least 1, got &apos;%1&apos;</source>
+        <source>--shard expects K/N with 1 &lt;= K &lt;= N &lt;= 100000, got &apos;%1&apos;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--shard expects K/N with 1 &lt;= K &lt;= N, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 expects a positive number, got &apos;%2&apos;</source>
+        <source>%1: expected a number in %2, got %3</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2366,17 +2989,9 @@ Exit codes: 0 success, 1 internal failure, 2 bad input or usage.
         <source>--threshold applies to --openface only</source>
         <translation type="unfinished"></translation>
     </message>
-    <message>
-        <source>--threshold needs a number</source>
-        <translation type="unfinished"></translation>
-    </message>
 </context>
 <context>
     <name>aubs::cli::annotate</name>
-    <message>
-        <source>--%1 needs a number &gt;= 0</source>
-        <translation type="unfinished"></translation>
-    </message>
     <message>
         <source>auto needs --out FILE.eaf</source>
         <translation type="unfinished"></translation>
@@ -2407,10 +3022,6 @@ Exit codes: 0 success, 1 internal failure, 2 bad input or usage.
     </message>
     <message>
         <source>export needs --eaf FILE and --out FILE (.tsv, .txt or .csv)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>cannot write: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2491,6 +3102,83 @@ Exit codes: 0 success, 1 internal failure, 2 bad input or usage.
     </message>
     <message>
         <source>unknown action &apos;%1&apos; (auto, export or info)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::audio</name>
+    <message>
+        <source>--%1 needs a level in dBFS between -120 and 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The video or audio file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The container&apos;s audio stream index (default: FFmpeg&apos;s best).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write time,rms_dbfs,momentary_lufs per 10 ms frame.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the voice activity as the tier &quot;speech&quot;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the decoded stream as 32-bit float WAV.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Voice activity onset level (default: from the file).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Voice activity release level (default: onset - 6 dB).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print the summary as JSON.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measures the audio stream of FILE: overall RMS and peak level (dBFS), EBU R128 integrated loudness
+(LUFS) and loudness range (LU), and voice activity (energy with hysteresis). Times are on the
+recording&apos;s clock: the stream&apos;s start relative to the video&apos;s first frame is added.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no --in FILE given (see --help)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--stream needs a stream index &gt;= 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>seconds measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>  stream %1: %2, %3 Hz, %4 channels, %5 s, %6 ms after the video</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>  level    RMS %1 dBFS, peak %2 dBFS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>  R128     %1 LUFS integrated, range %2 LU</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>  speech   %1 s in %2 intervals, %3 dBFS (onset %4, release %5 dBFS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aubs audio: %1: %2 damaged packets skipped</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2657,10 +3345,6 @@ written as 0 and reported on stderr.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Track, video or timecode-table files.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Print a JSON array, one object per file.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2673,17 +3357,94 @@ written as 0 and reported on stderr.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Reports what each file is and holds: detected format, channels, samples, rate (Hz), duration (s),
-invalid samples and their spans (first-last sample index), and what the reader inferred.
-Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be read.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>no FILE given (see --help)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>unknown track --format &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>meshes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, %2 vertices, %3 triangles, %4 morph targets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 vertices, %3 morph targets (%4 ARKit)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(unnamed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 x %2 x %3 (model units); face %4 x %5 x %6%7</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>: a figure, framed on its face</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ARKit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of 52 shapes driven</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mapped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 target names%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; renamed: </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unmapped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>audio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stream %1: %2%3, %4 Hz, %5 channels, %6 s, starts at %7 s (%8 ms after the video)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (no decoder)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Track, video, timecode-table or avatar (glTF) files.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reports what each file is and holds: detected format, channels, samples, rate (Hz), duration (s),
+invalid samples and their spans (first-last sample index), and what the reader inferred.
+Videos: frames, fps, duration and resolution. Avatars (.glb, .gltf): meshes, vertices, morph
+targets, the ARKit shape each drives and which of the 52 none does. Exit 2 when any file cannot be read.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2699,10 +3460,6 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
     </message>
     <message>
         <source>unknown --method &apos;%1&apos; (one of: %2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>--min-overlap is a fraction of the shorter track, at most 1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2853,11 +3610,410 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
         <source>--openface-dir and --arkit-dir go together</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>--out writes the batch lag table; one pair prints its lag (--json for JSON)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::live</name>
+    <message>
+        <source>%1 expects a port number from 0 to 65535, got &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 expects an IPv4 or IPv6 address, got &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--to expects HOST:PORT, got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Raw capture (datagrams back to back, as nc -ul writes them).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Receiver to send to (default 127.0.0.1:11111).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sends a raw Live Link Face capture to a receiver (the studio, aubs live record, Unreal)
+at its original pace: each packet at its phone frame time, in the file&apos;s order.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected one CAPTURE (see --help)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--to needs a port other than 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aubs live send: %1 packets of %2 subject(s), %3 s, to %4 port %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>packets sent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aubs live send: %1 packets sent; the latest left %2 ms after its time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>subject %1 (%2) from %3: %4 packets (%5 header-only), %6 frames, %7 lost, %8 repeated, %9 out of order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>datagrams: %1 received, %2 refused%3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>last refused: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>take written: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Address to listen on (default: every IPv4 and IPv6 address).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>UDP port to listen on (default 11111, Live Link Face&apos;s; 0: any free port).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seconds to record (at most 86400).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Take folder to create (one folder per phone inside).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slate name of the take (default aubs).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Also record this camera (a V4L2 device such as /dev/video0, or a video file as a stand-in).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Receives Live Link Face&apos;s stream for a while and writes what arrives as a take folder in
+the app&apos;s layout (CSV, frame_log.csv with the host clock, take.json) per phone.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected --duration and --out (see --help)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--duration is at most %1 s, got %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aubs live record: subject %1 from %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aubs live record: listening on %1 port %2 for %3 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aubs live record: subject %1 has sent nothing for %2 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>camera: %1 frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no Live Link Face sample arrived in %1 s: nothing recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no Live Link Face sample arrived in %1 s: only the camera&apos;s video was recorded (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>project: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aubs live send CAPTURE --to HOST:PORT      replay a raw capture at its pace
+aubs live record --port P --duration S --out DIR   record a take from the stream</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected &apos;send&apos; or &apos;record&apos; (see aubs live --help), got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>aubs::cli::render</name>
     <message>
         <source>not built in: this aubs was built without VTK (AUBS_BUILD_GUI=OFF); use a build with the studio to render avatars</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::split</name>
+    <message>
+        <source>A text file of recording keys, one per line (any order), or a data set&apos;s folder (its recordings keyed &lt;participant&gt;!&lt;volume&gt;!&lt;script&gt; from the file names, as the dataset panel keys them).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed of torch.Generator().manual_seed (default 42, the paper&apos;s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Train, validation and test fractions (default the paper&apos;s 0.7,0.1,0.2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recording (the paper&apos;s split of the sorted keys) or participant (the sorted participants are split, each with all its recordings: no speaker in two parts).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print {&quot;train&quot;: [...], &quot;validation&quot;: [...], &quot;test&quot;: [...]}.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Splits recording keys into train, validation and test parts as the paper&apos;s code did:
+the keys sorted, then PyTorch&apos;s random_split(keys, [0.7, 0.1, 0.2],
+generator=torch.Generator().manual_seed(42)), reproduced exactly (3,750 keys give
+2,625 / 375 / 750). Without --json prints one line per key: part, tab, key.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--keys FILE_OR_DIR is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--seed expects a non-negative integer, got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--by is recording or participant, got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aubs split: ignored (no recording key in its name): %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aubs split: %1 train, %2 validation, %3 test</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::train</name>
+    <message>
+        <source>Corrected pairs as `aubs lag --export-aligned DIR` writes them (DIR/au, DIR/ground_truth).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OpenFace CSVs (the paper&apos;s names), paired with --arkit-dir, lag-corrected on the way.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ARKit captures (the paper&apos;s names).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>paper (random_split of the sorted keys, PyTorch&apos;s exactly), participant (no speaker in two parts) or a JSON file {&quot;train&quot;: [...], &quot;validation&quot;: [...], &quot;test&quot;: [...]} (aubs split --json).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed of the split (default 42, the paper&apos;s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Train, validation and test fractions (default 0.7,0.1,0.2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GRU hidden size (default 256).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sequences per batch (default 8).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rmse (sqrt(MSE + 1e-7), the default), mse or l1, per sequence, summed over the batch.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Adam&apos;s learning rate (default 1e-3).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Adam&apos;s L2 weight decay (default 0).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none, step (StepLR), multistep (MultiStepLR) or cosine (CosineAnnealingLR).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>StepLR&apos;s step_size in epochs (default 30).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MultiStepLR&apos;s milestones (default 30,60,90).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>StepLR / MultiStepLR factor (default 0.1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CosineAnnealingLR&apos;s T_max in epochs (default 100).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Epochs without a lower validation loss before stopping (default 10).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At most this many epochs (default 100).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dropout of the linear layer&apos;s outputs while training (default 0.1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start from this GRUNetPack checkpoint instead of N(0, 0.01).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>paper (a new random batch order every epoch) or none (the split&apos;s order).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed of the initial weights, batch order and dropout (default 42).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Training threads (default 1; the same seed and threads give the same weights).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>best (the weights of the lowest validation loss, the default) or last (the paper&apos;s notebook).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The model&apos;s name in the manifest and the studio.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Continue the interrupted run whose state is in DIR (NAME.training beside its --out).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run every configuration of this JSON file (an object of option overrides per entry of &quot;configs&quot;); --out is then a folder and each configuration writes &lt;name&gt;.pth there.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The model to write: MODEL.pth, with MODEL.aubsmodel, MODEL.test-metrics.json and MODEL.test-predictions/ beside it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print each configuration&apos;s outcome as JSON at the end.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--%1 expects a whole number of at least %2, got &apos;%3&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--%1 expects a number in [%2, %3), got &apos;%4&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--%1 expects a non-negative integer, got &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--%1 is one of %2, got &apos;%3&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>give either --pairs DIR or both --openface-dir and --arkit-dir</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--milestones expects epochs separated by commas, got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reading the data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1data: %2 train (%3 frames), %4 validation, %5 test recordings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1epoch %2/%3  train %4  validation %5  lr %6  %7 s%8</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>  best</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aubs train: cancelled; the last finished epoch is kept in %1: continue with --resume %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1test (%2 recordings, epoch %3 kept: %4): RMSE %5  R2 %6  precision %7  recall %8</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1wrote %2, %3, %4, %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected {&quot;configs&quot;: [{&quot;name&quot;: ..., option: value, ...}, ...]} with at least one configuration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>configs[%1] needs a &quot;name&quot; of its own, usable as a file name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>configs[%1].%2 must be a number or a string</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trains the paper&apos;s GRUNetPack (GRU 17 -&gt; H, Linear -&gt; 52, Dropout, ReLU) with Adam, early stopping on the
+validation loss, PyTorch&apos;s losses and schedulers, on the paper&apos;s split; prints one line per epoch
+and the test metrics (core/metrics) of the kept weights. The training state is saved after every
+epoch in MODEL.training/; Ctrl+C stops, --resume MODEL.training continues to the same weights.
+Example: aubs train --pairs aligned/ --out GRUNetPack_RMSELoss_whole.pth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--out MODEL.pth (or, with --sweep, a folder) is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aubs train: --resume continues with the run&apos;s saved options; ignored: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the output folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>configuration %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3240,6 +4396,222 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
     </message>
 </context>
 <context>
+    <name>aubs::live</name>
+    <message>
+        <source>datagram ends at byte %1 inside the length of the %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 length %2 at byte %3 is past the end of the datagram (%4 bytes left)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 at byte %2 is not UTF-8</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>empty datagram</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>packet version %1, expected %2 (Live Link Face in ARKit mode; MetaHuman Animator streams and other versions are not read)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>datagram ends at byte %1 inside the frame time (%2 bytes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame rate %1/%2 is not a positive rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>blend-shape count %1 at byte %2, expected %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>datagram of %1 bytes ends inside the %2 values (needs %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>value %1 (%2) is not a finite number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 bytes after the values (a packet ends at byte %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>empty capture: no packet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>byte %1: not a Live Link Face packet (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no packet ends where the next could start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 packets, all header-only: no sample in the capture</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>raw Live Link Face capture: %1 packets (%2 header-only) from %3 subject(s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>subject %1 read; times from the phone&apos;s frame times at %2 fps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>subject %1 not read (one track per file: the first subject with values)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frames: %1 lost, %2 repeated (dropped), %3 out of order (put in place), %4 restarts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot open: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no host clock time in its first line</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a take without any phone&apos;s rows has no project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>camera</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no take.json: not a take folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a partial last line of %2 bytes cut</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot cut the partial last line: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the take folder exists and is not empty: a take is never written over another</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the take folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no &apos;csv&apos; naming the take&apos;s CSV: not a take recorded by aubs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame_log.csv: %1 line(s) without their row dropped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 lines for %2 rows: the frame log was not written by aubs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>take recovered: %1 rows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not recovered: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot open the video file standing in for a camera</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot open the camera (V4L2): no such device, or it is in use</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the camera reports a frame size of %1 x %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write a Motion-JPEG AVI here</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the camera stand-in %1 ended after %2 frames: video stopped, the take goes on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the camera %1 stopped delivering frames after %2: video stopped, the take goes on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2; video stopped, the take goes on</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::live::CaptureSender</name>
+    <message>
+        <source>cannot send packet %1 to %2 port %3: %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::live::Receiver</name>
+    <message>
+        <source>cannot listen on %1 port %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>datagram of %1 bytes from %2 dropped: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>subject &apos;%1&apos; from %2 ignored: already %3 subjects</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::live::TakeRecorder</name>
+    <message>
+        <source>the take folder exists and is not empty: a take is never written over another</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the take folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recording of subject %1 stopped, the rows so far are kept: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>aubs::metrics</name>
     <message>
         <source>not an `aubs metrics --json` output (expected &quot;tool&quot;: &quot;aubs metrics&quot; and a &quot;recordings&quot; array)</source>
@@ -3267,10 +4639,6 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
     </message>
     <message>
         <source>&apos;%1&apos; is not a number (column %2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>cannot write: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -3318,32 +4686,12 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>cannot be written as an MPEG-4 video</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>label (recordings)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>no such file</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>cannot be opened as a video</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>aubs::report</name>
-    <message>
-        <source>no column &apos;%1&apos;; expected the lag table of `aubs lag --out` (max_lag, delay_ms, max_corr, ...)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>expected a number in column &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
-    </message>
     <message>
         <source>Summary</source>
         <translation type="unfinished"></translation>
@@ -3365,15 +4713,7 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>paper (per recording)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>frame-weighted</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Paper average: the mean over recordings, each counting once, as the paper reports it; brackets: %1% bootstrap interval over recordings (%2 resamples, seed %3). Frame-weighted: each recording weighs by its frames.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -3533,10 +4873,6 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Rows in Live Link Face order (eyes, jaw, mouth, brows, cheeks, nose, tongue); colour scale to the largest error.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Key</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3689,10 +5025,6 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>cannot write: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1 recordings, prediction sets %2, %3 mode · aubs %4 · %5</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3786,6 +5118,26 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
     </message>
     <message>
         <source>agreement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>paper mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1% interval</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paper mean: the mean over recordings, each counting once, as the paper reports it; interval: %1% bootstrap interval of that mean over recordings (%2 resamples, seed %3). Frame-weighted: each recording weighs by its frames.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rows in Live Link Face order (eyes, jaw, mouth, brows, cheeks, nose, tongue); colour scale to the largest error.%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> Each column is the largest error of its %1 frames.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4251,23 +5603,319 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
         <source>Lag</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Audio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Training</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
-    <name>aubs::studio::ReportExport</name>
+    <name>aubs::train::JsonFile</name>
     <message>
-        <source>cannot write: %1</source>
+        <source>JSON error at byte %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The recording needs a ground-truth track and at least one prediction track.</source>
+        <source>cannot open: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The track &quot;%1&quot; has no file on disk (save it first): the report reads the files.</source>
+        <source>%1 bytes: more than the %2 a file of this kind may have</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::train::ModelTraining</name>
+    <message>
+        <source>cannot create the folder</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The annotation selection (%1) leaves no time to score.</source>
+        <source>cannot open the training state: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a training state of %1 bytes is too large</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the folder for the training state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GRUNetPack H=%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GRUNetPack (GRU 17 -&gt; %1, Linear -&gt; 52, ReLU) trained by aubs %2 on %3 recordings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>: the checkpoint has no such tensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 must have shape (%2) for a GRUNetPack of hidden size %3 (17 inputs, 52 outputs)%4</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::train::Split</name>
+    <message>
+        <source>%1 items: at most %2 can be split</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no fractions given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the fractions sum to %1; they must sum to 1 (and not exceed it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fraction %1 (%2) is not between 0 and 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected three numbers separated by commas (e.g. 0.7,0.1,0.2), got &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>three fractions are needed (train, validation, test), got %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>randperm of %1 items: at most %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>key %1 is given twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>key %1 names no participant (expected &lt;participant&gt;!&lt;volume&gt;!&lt;script&gt;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the %1 part is empty (%2 %3 split %4 / %5 / %6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>participants</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recordings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected an object {&quot;train&quot;: [keys], &quot;validation&quot;: [keys], &quot;test&quot;: [keys]}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be an array of recording keys</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot;[%2] is not a recording key (a non-empty string)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>key %1 is given twice in &quot;%2&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>key %1 is in both &quot;%2&quot; and &quot;%3&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is empty: training needs recordings in every part</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no such file or folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>more than %1 recordings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot open: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a key list of %1 bytes is too large</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>key %1 is given twice (first on line %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no recording in this folder has a key &lt;participant&gt;!&lt;volume&gt;!&lt;script&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no key in this file (expected one per line)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::train::SweepTable</name>
+    <message>
+        <source>no &quot;training&quot; record with test metrics: not a model aubs train wrote</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>configuration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>network</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>scheduler</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>batch size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hidden size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>patience</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMSE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>activation precision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recall</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::train::TrainingData</name>
+    <message>
+        <source>%1 frames, its input %2 has %3: the two files of a corrected pair have the same number of frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 frames, fewer than the %2-frame moving average of the paper&apos;s preprocessing needs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not a folder of corrected pairs: expected au/ and ground_truth/ in it (as `aubs lag --export-aligned DIR` writes them)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no ground_truth/%1.csv for this input: a recording is missing its ground truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no au/%1.csv for this ground truth: a recording is missing its input</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no corrected pair in au/ and ground_truth/</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>more than %1 recordings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>left out, no ARKit capture with its key: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>left out, no OpenFace file with its key: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>left out, a second file for a key already taken: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no OpenFace file pairs with an ARKit capture of %1 by key</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>left out as the paper&apos;s outlier (%1 OpenFace frames, %2 ARKit frames): %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 invalid frames used as read (as the paper did): %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>every pair is an outlier: nothing to train on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>key %1 is in two parts of the split</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>names %1 recordings the data lacks (%2): %3%4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>column %1 appears twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has no value at frame %2: training needs every value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the ground truth lacks %1 of the 52 blend shapes: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>column %1 is not one of the 17 AU intensities the model takes (the input of a corrected pair holds AU01_r ... AU45_r only)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>channels beyond the 52 blend shapes (%1): every pair must have the same channels, as the export writes them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the input lacks %1 of the 17 AU intensities: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 fields, the header has %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is %2, not a number: training needs every value (the export writes none missing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>empty</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2,6 +2,104 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ja">
 <context>
+    <name>AudioDecoder</name>
+    <message>
+        <source>audio stream %1: cannot set up its decoder</source>
+        <translation>音声ストリーム %1: デコーダーを準備できません</translation>
+    </message>
+    <message>
+        <source>audio stream %1: cannot open the %2 decoder (%3)</source>
+        <translation>音声ストリーム %1: %2 デコーダーを開けません（%3）</translation>
+    </message>
+    <message>
+        <source>has no audio stream</source>
+        <translation>音声ストリームがありません</translation>
+    </message>
+    <message>
+        <source>has no audio stream %1</source>
+        <translation>音声ストリーム %1 がありません</translation>
+    </message>
+    <message>
+        <source>audio stream %1: this build of FFmpeg has no decoder for %2</source>
+        <translation>音声ストリーム %1: この FFmpeg のビルドには %2 のデコーダーがありません</translation>
+    </message>
+    <message>
+        <source>audio stream %1: sample rate %2 Hz; expected 1 to %3 Hz</source>
+        <translation>音声ストリーム %1: サンプルレート %2 Hz。1〜%3 Hz が必要です</translation>
+    </message>
+    <message>
+        <source>audio stream %1: %2 channels; expected 1 to %3</source>
+        <translation>音声ストリーム %1: %2 チャンネル。1〜%3 チャンネルが必要です</translation>
+    </message>
+    <message>
+        <source>audio stream %1: the channel count changes from %2 to %3 mid-stream</source>
+        <translation>音声ストリーム %1: 途中でチャンネル数が %2 から %3 に変わります</translation>
+    </message>
+    <message>
+        <source>audio stream %1: the sample rate changes from %2 to %3 Hz mid-stream</source>
+        <translation>音声ストリーム %1: 途中でサンプルレートが %2 から %3 Hz に変わります</translation>
+    </message>
+    <message>
+        <source>audio stream %1: cannot convert its samples to float</source>
+        <translation>音声ストリーム %1: サンプルを浮動小数点に変換できません</translation>
+    </message>
+    <message>
+        <source>audio stream %1: sample conversion failed (%2)</source>
+        <translation>音声ストリーム %1: サンプルの変換に失敗しました（%2）</translation>
+    </message>
+    <message>
+        <source>no such file</source>
+        <translation>ファイルがありません</translation>
+    </message>
+    <message>
+        <source>not a media file FFmpeg can open (%1)</source>
+        <translation>FFmpeg で開けるメディアファイルではありません（%1）</translation>
+    </message>
+    <message>
+        <source>cannot read the stream headers (%1)</source>
+        <translation>ストリームのヘッダーを読めません（%1）</translation>
+    </message>
+    <message>
+        <source>cannot write: %1</source>
+        <translation>書き込めません: %1</translation>
+    </message>
+    <message>
+        <source>more than 4 GiB of samples: a WAV file cannot hold them; write a part of the stream instead</source>
+        <translation>サンプルが 4 GiB を超えます: WAV ファイルには収まりません。ストリームの一部だけを書き出してください</translation>
+    </message>
+</context>
+<context>
+    <name>SpanReadout</name>
+    <message>
+        <source>curve</source>
+        <translation>カーブ</translation>
+    </message>
+    <message>
+        <source>track</source>
+        <translation>トラック</translation>
+    </message>
+    <message>
+        <source>Metrics of the span A–B (time mode)</source>
+        <translation>区間 A–B の指標（時刻モード）</translation>
+    </message>
+    <message>
+        <source>prediction</source>
+        <translation>予測</translation>
+    </message>
+    <message>
+        <source>shape</source>
+        <translation>シェイプ</translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation>フレーム</translation>
+    </message>
+    <message>
+        <source>pooled</source>
+        <translation>全体</translation>
+    </message>
+</context>
+<context>
     <name>aubs</name>
     <message>
         <source>&apos;%1&apos; (column %2) and &apos;%3&apos; (column %4) are the same blend shape %5</source>
@@ -86,14 +184,6 @@
     <message>
         <source>rotations absent from the track written as 0: %1</source>
         <translation>トラックにない回転は 0 として書き出しました: %1</translation>
-    </message>
-    <message>
-        <source>cannot write: %1</source>
-        <translation>書き込めません: %1</translation>
-    </message>
-    <message>
-        <source>write failed: %1</source>
-        <translation>書き込みに失敗しました: %1</translation>
     </message>
     <message>
         <source>the track has no rate: Live Link Face timecodes need one</source>
@@ -228,10 +318,6 @@
         <translation>トラックではなくタイムコード表（Filename, Timecode）です</translation>
     </message>
     <message>
-        <source>unrecognised format: expected an OpenFace, Live Link Face, blend-shape CSV, EmoTalk .npy, MediaPipe or Audio2Face file</source>
-        <translation>認識できない形式です: OpenFace、Live Link Face、ブレンドシェイプ CSV、EmoTalk .npy、MediaPipe、Audio2Face のファイルが必要です</translation>
-    </message>
-    <message>
         <source>unknown format</source>
         <translation>不明な形式</translation>
     </message>
@@ -316,10 +402,6 @@
         <translation>JSON オブジェクトではありません: バイト %2 で %1</translation>
     </message>
     <message>
-        <source>expected a positive number &apos;fps&apos; (the take&apos;s timecode rate)</source>
-        <translation>正の数値 &apos;fps&apos;（テイクのタイムコードレート）が必要です</translation>
-    </message>
-    <message>
         <source>no &apos;Timecode&apos; column: not a Live Link Face CSV</source>
         <translation>&apos;Timecode&apos; 列がありません: Live Link Face の CSV ではありません</translation>
     </message>
@@ -364,16 +446,8 @@
         <translation>%2 からのタイムコードレート %1 fps</translation>
     </message>
     <message>
-        <source>frame number %1 does not exist at the %2 fps of %3</source>
-        <translation>フレーム番号 %1 は %3 の %2 fps には存在しません</translation>
-    </message>
-    <message>
         <source>frame number %1 is above any timecode rate (at most 120 fps)</source>
         <translation>フレーム番号 %1 はどのタイムコードレートも超えています（最大 120 fps）</translation>
-    </message>
-    <message>
-        <source>timecode rate %1 fps inferred from the largest frame number %2 (no take.json)%3</source>
-        <translation>最大のフレーム番号 %2 から推定したタイムコードレート %1 fps（take.json なし）%3</translation>
     </message>
     <message>
         <source>; uncertain: the take is shorter than one second</source>
@@ -534,6 +608,90 @@
     <message>
         <source>%1; the file has the tiers: %2</source>
         <translation>%1。ファイルにあるティア: %2</translation>
+    </message>
+    <message>
+        <source>text after the closing quote of field %1</source>
+        <translation>フィールド %1 の閉じ引用符の後にテキストがあります</translation>
+    </message>
+    <message>
+        <source>the quote opened in field %1 is never closed</source>
+        <translation>フィールド %1 で開いた引用符が閉じられていません</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; in column &apos;%2&apos; is outside float32 range (magnitude at most 3.4e38)</source>
+        <translation>列 &apos;%2&apos; の &apos;%1&apos; は float32 の範囲外です（絶対値は最大 3.4e38）</translation>
+    </message>
+    <message>
+        <source>unrecognised format: expected an OpenFace, Live Link Face, blend-shape CSV, EmoTalk .npy, MediaPipe or Audio2Face file, or a raw Live Link Face capture</source>
+        <translation>認識できない形式です: OpenFace、Live Link Face、ブレンドシェイプ CSV、EmoTalk .npy、MediaPipe、Audio2Face のファイル、または Live Link Face の生キャプチャが必要です</translation>
+    </message>
+    <message>
+        <source>is a device, not a file</source>
+        <translation>ファイルではなくデバイスです</translation>
+    </message>
+    <message>
+        <source>the pipe (FIFO) gave no data</source>
+        <translation>パイプ（FIFO）からデータが来ませんでした</translation>
+    </message>
+    <message>
+        <source>expected a whole number (%1), found &apos;%2&apos;</source>
+        <translation>整数（%1）が必要ですが、&apos;%2&apos; がありました</translation>
+    </message>
+    <message>
+        <source>expected KIND,index,timestamp,timescale,... (at least 4 fields), found %1</source>
+        <translation>KIND,index,timestamp,timescale,...（4 フィールド以上）が必要ですが、%1 でした</translation>
+    </message>
+    <message>
+        <source>expected blend-shape row index %1, found %2</source>
+        <translation>ブレンドシェイプの行番号 %1 が必要ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>expected the timescale %1 of the first row (a positive number), found %2</source>
+        <translation>最初の行と同じタイムスケール %1（正の数）が必要ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>timestamp is earlier than the previous row&apos;s</source>
+        <translation>タイムスタンプが前の行より前です</translation>
+    </message>
+    <message>
+        <source>take.json ignored: %1</source>
+        <translation>take.json を無視しました: %1</translation>
+    </message>
+    <message>
+        <source>frame_log.csv ignored: %1</source>
+        <translation>frame_log.csv を無視しました: %1</translation>
+    </message>
+    <message>
+        <source>%1 has no positive &apos;videoTargetFrameRate&apos;: timecode rate inferred</source>
+        <translation>%1 に正の &apos;videoTargetFrameRate&apos; がありません: タイムコードレートを推定しました</translation>
+    </message>
+    <message>
+        <source>%1 ignored: its %2 fps has no frame number %3</source>
+        <translation>%1 を無視しました: その %2 fps にはフレーム番号 %3 がありません</translation>
+    </message>
+    <message>
+        <source>timecode rate %1 fps inferred from the largest frame number %2%3</source>
+        <translation>最大のフレーム番号 %2 からタイムコードレート %1 fps を推定しました%3</translation>
+    </message>
+    <message>
+        <source> (no take.json)</source>
+        <translation>（take.json なし）</translation>
+    </message>
+    <message>
+        <source>row times from the host clock in %1</source>
+        <translation>行の時刻は %1 のホストクロックから</translation>
+    </message>
+    <message>
+        <source>%1 ignored: %2 blend-shape lines for %3 rows</source>
+        <translation>%1 を無視しました: %3 行に対してブレンドシェイプの行が %2 行あります</translation>
+    </message>
+    <message>
+        <source>the container promises %1 frames but none can be read: the file is damaged or truncated</source>
+        <translation>コンテナには %1 フレームあるはずですが 1 フレームも読めません: ファイルが壊れているか途中で切れています</translation>
+    </message>
+    <message>
+        <source>the container promises %1 frames but only the first %2 can be read: the file is truncated</source>
+        <translation>コンテナには %1 フレームあるはずですが最初の %2 フレームしか読めません: ファイルが途中で切れています</translation>
     </message>
 </context>
 <context>
@@ -737,10 +895,6 @@
         <translation>%1 をエクスポートしました。%2</translation>
     </message>
     <message>
-        <source>Cannot write %1: %2</source>
-        <translation>%1 を書き込めません: %2</translation>
-    </message>
-    <message>
         <source>List</source>
         <translation>一覧</translation>
     </message>
@@ -835,6 +989,76 @@
         <source>is also an input (%1): an output never replaces an input</source>
         <translation>入力でもあります（%1）: 出力が入力を置き換えることはありません</translation>
     </message>
+    <message>
+        <source>is a file inside the input folder %1: an output never replaces an input</source>
+        <translation>入力フォルダー %1 の中のファイルです: 出力が入力を置き換えることはありません</translation>
+    </message>
+    <message>
+        <source>is or shares an input folder (%1): its files could replace inputs; choose a folder apart from the inputs</source>
+        <translation>入力フォルダー（%1）そのものか、それと重なっています: そのファイルが入力を置き換えるおそれがあります。入力とは別のフォルダーを選んでください</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::AudioPanel</name>
+    <message>
+        <source>Mute</source>
+        <translation>ミュート</translation>
+    </message>
+    <message>
+        <source>Volume</source>
+        <translation>音量</translation>
+    </message>
+    <message>
+        <source>the waveform shows the first %1 hours</source>
+        <translation>波形は最初の %1 時間だけを表示します</translation>
+    </message>
+    <message>
+        <source>no video with audio in the recording</source>
+        <translation>収録に音声付きのビデオがありません</translation>
+    </message>
+    <message>
+        <source>has no audio stream</source>
+        <translation>音声ストリームがありません</translation>
+    </message>
+    <message>
+        <source>Silent: %1</source>
+        <translation>無音: %1</translation>
+    </message>
+    <message>
+        <source>Reading the audio ...</source>
+        <translation>音声を読み込んでいます…</translation>
+    </message>
+    <message>
+        <source>reading the audio ...</source>
+        <translation>音声を読み込んでいます…</translation>
+    </message>
+    <message>
+        <source>%1 Hz, %2 s, starts %3 ms after the video</source>
+        <translation>%1 Hz、%2 秒、ビデオの %3 ms 後に開始</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::AudioPlayer</name>
+    <message>
+        <source>no audio output device</source>
+        <translation>音声出力デバイスがありません</translation>
+    </message>
+    <message>
+        <source>no audio</source>
+        <translation>音声なし</translation>
+    </message>
+    <message>
+        <source>muted</source>
+        <translation>ミュート中</translation>
+    </message>
+    <message>
+        <source>muted: speed outside %1x-%2x</source>
+        <translation>ミュート中: 速度が %1x〜%2x の範囲外です</translation>
+    </message>
+    <message>
+        <source>the audio device cannot play %1 Hz float</source>
+        <translation>音声デバイスは %1 Hz の浮動小数点音声を再生できません</translation>
+    </message>
 </context>
 <context>
     <name>aubs::AvatarPanel</name>
@@ -865,6 +1089,30 @@
     <message>
         <source>This avatar has no %1</source>
         <translation>このアバターには %1 がありません</translation>
+    </message>
+    <message>
+        <source>Avatar…</source>
+        <translation>アバター…</translation>
+    </message>
+    <message>
+        <source>Show another glTF avatar (.glb, .gltf): a head or a full-body figure, framed on its face</source>
+        <translation>別の glTF アバター（.glb、.gltf）を表示します: 頭部だけでも全身でも、顔を中心に表示します</translation>
+    </message>
+    <message>
+        <source>Open an avatar</source>
+        <translation>アバターを開く</translation>
+    </message>
+    <message>
+        <source>glTF avatars (*.glb *.gltf)</source>
+        <translation>glTF アバター (*.glb *.gltf)</translation>
+    </message>
+    <message>
+        <source>Whole figure</source>
+        <translation>全身</translation>
+    </message>
+    <message>
+        <source>Frame the whole avatar instead of its face</source>
+        <translation>顔ではなくアバター全体を画面に収めます</translation>
     </message>
 </context>
 <context>
@@ -958,6 +1206,26 @@
     <message>
         <source>Hide %1</source>
         <translation>%1 を隠す</translation>
+    </message>
+    <message>
+        <source>%1 − ground truth</source>
+        <translation>%1 − 正解データ</translation>
+    </message>
+    <message>
+        <source>Set cursor A here (Shift+click)</source>
+        <translation>ここにカーソル A を置く（Shift+クリック）</translation>
+    </message>
+    <message>
+        <source>Set cursor B here (Ctrl+click)</source>
+        <translation>ここにカーソル B を置く（Ctrl+クリック）</translation>
+    </message>
+    <message>
+        <source>Clear the A/B cursors</source>
+        <translation>A/B カーソルを消す</translation>
+    </message>
+    <message>
+        <source>Show prediction − ground truth on %1</source>
+        <translation>%1 に予測 − 正解データを表示</translation>
     </message>
 </context>
 <context>
@@ -1154,10 +1422,6 @@ Predictions: %2</source>
         <translation>まだありません</translation>
     </message>
     <message>
-        <source>ground truth</source>
-        <translation>正解データ</translation>
-    </message>
-    <message>
         <source>Could not be opened</source>
         <translation>開けなかった収録</translation>
     </message>
@@ -1173,6 +1437,17 @@ Predictions: %2</source>
         <source>Prediction folder</source>
         <translation>予測のフォルダー</translation>
     </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>%1 を開いています…</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::DatasetRecording</name>
+    <message>
+        <source>ground truth</source>
+        <translation>正解データ</translation>
+    </message>
 </context>
 <context>
     <name>aubs::DatasetSources</name>
@@ -1183,13 +1458,6 @@ Predictions: %2</source>
     <message>
         <source>expected one ground-truth folder and prediction folders (files named _pred_&lt;key&gt;) beside it; found %1 ground-truth and %2 prediction folders. Choose the folders one by one instead.</source>
         <translation>正解データのフォルダー 1 つと、その横に予測のフォルダー（ファイル名 _pred_&lt;key&gt;）が必要です。正解データのフォルダーが %1 個、予測のフォルダーが %2 個見つかりました。フォルダーを 1 つずつ選んでください。</translation>
-    </message>
-</context>
-<context>
-    <name>aubs::FrameDecoder</name>
-    <message>
-        <source>cannot open the video (FFmpeg could not read this file)</source>
-        <translation>動画を開けません（FFmpeg がこのファイルを読めませんでした）</translation>
     </message>
 </context>
 <context>
@@ -1339,6 +1607,145 @@ Predictions: %2</source>
     </message>
 </context>
 <context>
+    <name>aubs::LivePanel</name>
+    <message>
+        <source>Address to listen on: 0.0.0.0 for every IPv4 address, :: for IPv6 too, 127.0.0.1 for this machine only.</source>
+        <translation>待ち受けるアドレス: 0.0.0.0 ならすべての IPv4 アドレス、:: なら IPv6 も、127.0.0.1 ならこのマシンだけ。</translation>
+    </message>
+    <message>
+        <source>Listen</source>
+        <translation>待ち受け</translation>
+    </message>
+    <message>
+        <source>take folder (created; default: a new folder in Documents/aubs-takes)</source>
+        <translation>テイクのフォルダー（作成されます。既定: Documents/aubs-takes の新しいフォルダー）</translation>
+    </message>
+    <message>
+        <source>camera: /dev/video0, a video file as a stand-in, or empty for none</source>
+        <translation>カメラ: /dev/video0、代わりのビデオファイル、または空欄でなし</translation>
+    </message>
+    <message>
+        <source>microphone</source>
+        <translation>マイク</translation>
+    </message>
+    <message>
+        <source>Record the default audio input beside the take.</source>
+        <translation>既定の音声入力をテイクと一緒に録音します。</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>録画</translation>
+    </message>
+    <message>
+        <source>Subject</source>
+        <translation>サブジェクト</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>送信元</translation>
+    </message>
+    <message>
+        <source>Packets</source>
+        <translation>パケット</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>フレーム</translation>
+    </message>
+    <message>
+        <source>Lost</source>
+        <translation>欠落</translation>
+    </message>
+    <message>
+        <source>Repeated</source>
+        <translation>重複</translation>
+    </message>
+    <message>
+        <source>Out of order</source>
+        <translation>順序違い</translation>
+    </message>
+    <message>
+        <source>Stream</source>
+        <translation>ストリーム</translation>
+    </message>
+    <message>
+        <source>Take</source>
+        <translation>テイク</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>カメラ</translation>
+    </message>
+    <message>
+        <source>Audio</source>
+        <translation>音声</translation>
+    </message>
+    <message>
+        <source>phone %1 (%2) from %3</source>
+        <translation>%3 からの端末 %1（%2）</translation>
+    </message>
+    <message>
+        <source>unfinished take recovered: %1</source>
+        <translation>未完了のテイクを復元しました: %1</translation>
+    </message>
+    <message>
+        <source>stopped listening</source>
+        <translation>待ち受けを停止しました</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not an IPv4 or IPv6 address</source>
+        <translation>&apos;%1&apos; は IPv4 でも IPv6 のアドレスでもありません</translation>
+    </message>
+    <message>
+        <source>listening on %1 port %2</source>
+        <translation>%1 のポート %2 で待ち受け中</translation>
+    </message>
+    <message>
+        <source>recording without the camera: %1</source>
+        <translation>カメラなしで録画しています: %1</translation>
+    </message>
+    <message>
+        <source>recording without the microphone: %1</source>
+        <translation>マイクなしで録画しています: %1</translation>
+    </message>
+    <message>
+        <source>recording into %1</source>
+        <translation>%1 に録画しています</translation>
+    </message>
+    <message>
+        <source>audio: %1 s in %2</source>
+        <translation>音声: %2 に %1 秒</translation>
+    </message>
+    <message>
+        <source>take stopped: no sample arrived</source>
+        <translation>テイクを停止しました: サンプルが届きませんでした</translation>
+    </message>
+    <message>
+        <source>take added to the session, its project saved as %1</source>
+        <translation>テイクをセッションに追加し、そのプロジェクトを %1 として保存しました</translation>
+    </message>
+    <message>
+        <source>Stop listening</source>
+        <translation>待ち受けを停止</translation>
+    </message>
+    <message>
+        <source>Stop (%1 rows)</source>
+        <translation>停止（%1 行）</translation>
+    </message>
+    <message>
+        <source>%1 (silent)</source>
+        <translation>%1（無音）</translation>
+    </message>
+    <message>
+        <source>%1 datagrams, none refused</source>
+        <translation>データグラム %1 個、拒否なし</translation>
+    </message>
+    <message>
+        <source>%1 datagrams, %2 refused; last: %3</source>
+        <translation>データグラム %1 個、拒否 %2 個。最後: %3</translation>
+    </message>
+</context>
+<context>
     <name>aubs::MetricHeader</name>
     <message>
         <source>RMSE</source>
@@ -1426,6 +1833,41 @@ Predictions: %2</source>
     <message>
         <source>(none: the whole recording)</source>
         <translation>（なし: 収録全体）</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::MicrophoneRecorder</name>
+    <message>
+        <source>cannot create the folder</source>
+        <translation>フォルダーを作れません</translation>
+    </message>
+    <message>
+        <source>cannot write: %1</source>
+        <translation>書き込めません: %1</translation>
+    </message>
+    <message>
+        <source>no microphone (no audio input device)</source>
+        <translation>マイクがありません（音声入力デバイスがありません）</translation>
+    </message>
+    <message>
+        <source>the microphone %1 records no 16-bit PCM</source>
+        <translation>マイク %1 は 16 ビット PCM で録音できません</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1: 書き込めません: %2</translation>
+    </message>
+    <message>
+        <source>the microphone %1 does not start (error %2)</source>
+        <translation>マイク %1 が起動しません（エラー %2）</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2; audio stopped, the take goes on</source>
+        <translation>%1: 書き込めません: %2。音声を止めました。テイクは続きます</translation>
+    </message>
+    <message>
+        <source>the microphone failed (error %1): audio stopped, the take goes on</source>
+        <translation>マイクが故障しました（エラー %1）: 音声を止めました。テイクは続きます</translation>
     </message>
 </context>
 <context>
@@ -1572,10 +2014,6 @@ Predictions: %2</source>
         <translation>ファイルが見つかりません</translation>
     </message>
     <message>
-        <source>cannot write: %1</source>
-        <translation>書き込めません: %1</translation>
-    </message>
-    <message>
         <source>invalid JSON at byte %1: %2</source>
         <translation>%1 バイト目の JSON が不正です: %2</translation>
     </message>
@@ -1595,8 +2033,8 @@ Predictions: %2</source>
         <translation>正解データと比べる予測のトラックがありません。</translation>
     </message>
     <message>
-        <source>The annotation selection leaves no time to score.</source>
-        <translation>選んだアノテーションでは評価する時間が残りません。</translation>
+        <source>The annotation selection (%1) leaves no time to score.</source>
+        <translation>選択したアノテーション（%1）では評価できる時間が残りません。</translation>
     </message>
 </context>
 <context>
@@ -1612,10 +2050,6 @@ Predictions: %2</source>
     <message>
         <source>cannot take the recovery lock</source>
         <translation>復元用のロックを取得できません</translation>
-    </message>
-    <message>
-        <source>cannot write the recovery file: %1</source>
-        <translation>復元ファイルを書き込めません: %1</translation>
     </message>
 </context>
 <context>
@@ -1834,6 +2268,172 @@ Predictions: %2</source>
     </message>
 </context>
 <context>
+    <name>aubs::TrainingPanel</name>
+    <message>
+        <source>Start</source>
+        <translation>開始</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>一時停止</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
+    </message>
+    <message>
+        <source>corrected pairs (aubs lag --export-aligned DIR)</source>
+        <translation>補正済みペア（aubs lag --export-aligned DIR）</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>参照…</translation>
+    </message>
+    <message>
+        <source>Folder of corrected pairs</source>
+        <translation>補正済みペアのフォルダー</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s (random_split, seed 42)</source>
+        <translation>論文の分割（random_split、シード 42）</translation>
+    </message>
+    <message>
+        <source>by participant</source>
+        <translation>参加者ごと</translation>
+    </message>
+    <message>
+        <source>custom</source>
+        <translation>カスタム</translation>
+    </message>
+    <message>
+        <source>Data</source>
+        <translation>データ</translation>
+    </message>
+    <message>
+        <source>Split</source>
+        <translation>分割</translation>
+    </message>
+    <message>
+        <source>Preset (Table 1)</source>
+        <translation>プリセット（表 1）</translation>
+    </message>
+    <message>
+        <source>hidden</source>
+        <translation>隠れ層</translation>
+    </message>
+    <message>
+        <source>batch</source>
+        <translation>バッチ</translation>
+    </message>
+    <message>
+        <source>patience</source>
+        <translation>patience</translation>
+    </message>
+    <message>
+        <source>epochs</source>
+        <translation>エポック数</translation>
+    </message>
+    <message>
+        <source>Network</source>
+        <translation>ネットワーク</translation>
+    </message>
+    <message>
+        <source>loss</source>
+        <translation>損失</translation>
+    </message>
+    <message>
+        <source>lr</source>
+        <translation>学習率</translation>
+    </message>
+    <message>
+        <source>scheduler</source>
+        <translation>スケジューラー</translation>
+    </message>
+    <message>
+        <source>Training</source>
+        <translation>学習</translation>
+    </message>
+    <message>
+        <source>MODEL.pth</source>
+        <translation>MODEL.pth</translation>
+    </message>
+    <message>
+        <source>Output</source>
+        <translation>出力</translation>
+    </message>
+    <message>
+        <source>epoch</source>
+        <translation>エポック</translation>
+    </message>
+    <message>
+        <source>loss (summed over a batch)</source>
+        <translation>損失（バッチ内の合計）</translation>
+    </message>
+    <message>
+        <source>train</source>
+        <translation>学習</translation>
+    </message>
+    <message>
+        <source>validation</source>
+        <translation>検証</translation>
+    </message>
+    <message>
+        <source>per batch (smoothed)</source>
+        <translation>バッチごと（平滑化）</translation>
+    </message>
+    <message>
+        <source>best epoch</source>
+        <translation>最良のエポック</translation>
+    </message>
+    <message>
+        <source>A training is running.</source>
+        <translation>学習を実行中です。</translation>
+    </message>
+    <message>
+        <source>Choose the data folder and the output first.</source>
+        <translation>先にデータのフォルダーと出力を選んでください。</translation>
+    </message>
+    <message>
+        <source>Reading the data…</source>
+        <translation>データを読み込んでいます…</translation>
+    </message>
+    <message>
+        <source>Cancelled; the last finished epoch is kept in %1.</source>
+        <translation>キャンセルしました。最後に終わったエポックは %1 に残してあります。</translation>
+    </message>
+    <message>
+        <source>Done: epoch %1 kept; test (%2 recordings) R² %3, RMSE %4, precision %5, recall %6. Wrote %7.</source>
+        <translation>完了: エポック %1 を採用。テスト（%2 収録）R² %3、RMSE %4、適合率 %5、再現率 %6。%7 を書き出しました。</translation>
+    </message>
+    <message>
+        <source>Cancelled while reading the data.</source>
+        <translation>データの読み込み中にキャンセルしました。</translation>
+    </message>
+    <message>
+        <source>Paused (between batches).</source>
+        <translation>一時停止中（バッチの間）。</translation>
+    </message>
+    <message>
+        <source>Training…</source>
+        <translation>学習中…</translation>
+    </message>
+    <message>
+        <source>Epoch %1 of at most %2: train %3, validation %4, best epoch %5; at most %6 s left (early stopping may end sooner).</source>
+        <translation>エポック %1 / 最大 %2: 学習 %3、検証 %4、最良のエポック %5。残り最大 %6 秒（早期終了でもっと早く終わることがあります）。</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::VideoOutput</name>
+    <message>
+        <source>no video encoder (avc1, mp4v, MJPG) could open the file for writing</source>
+        <translation>書き込み用にファイルを開けるビデオエンコーダー（avc1、mp4v、MJPG）がありません</translation>
+    </message>
+    <message>
+        <source>cannot write: the finished video holds %1 of the %2 frames written (the disk may be full)</source>
+        <translation>書き込めません: 完成したビデオには書き込んだ %2 フレームのうち %1 フレームしかありません（ディスクがいっぱいかもしれません）</translation>
+    </message>
+</context>
+<context>
     <name>aubs::VideoWidget</name>
     <message>
         <source>No video: drop an mp4, mkv, avi, wmv or mov file here</source>
@@ -1936,6 +2536,17 @@ Predictions: %2</source>
     <message>
         <source>OpenGL is not available here: the avatar cannot be drawn.</source>
         <translation>この環境では OpenGL を使えません: アバターを描画できません。</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::align</name>
+    <message>
+        <source>no column &apos;%1&apos;; expected the lag table of `aubs lag --out` (max_lag, delay_ms, max_corr, ...)</source>
+        <translation>列 &apos;%1&apos; がありません。`aubs lag --out` のラグ表（max_lag、delay_ms、max_corr、...）が必要です</translation>
+    </message>
+    <message>
+        <source>expected a number in column &apos;%1&apos;</source>
+        <translation>列 &apos;%1&apos; には数値が必要です</translation>
     </message>
 </context>
 <context>
@@ -2168,8 +2779,8 @@ Predictions: %2</source>
         <translation>シンボリックティア %1 のアノテーションのうち、%2 のどのアノテーションにも含まれないものは除外しました。</translation>
     </message>
     <message>
-        <source>cannot write: %1</source>
-        <translation>書き込めません: %1</translation>
+        <source>TIME_VALUE %1 is outside 0 to %2 time units (7 days)</source>
+        <translation>TIME_VALUE %1 が 0〜%2 時間単位（7 日）の範囲外です</translation>
     </message>
 </context>
 <context>
@@ -2222,6 +2833,22 @@ Predictions: %2</source>
         <source>render the avatar offscreen (not built in: headless build)</source>
         <translation>アバターをオフスクリーンで描画します（組み込まれていません: ヘッドレスビルド）</translation>
     </message>
+    <message>
+        <source>speech loudness (RMS, EBU R128) and voice activity of a video&apos;s audio; decoded WAV</source>
+        <translation>ビデオの音声の発話ラウドネス（RMS、EBU R128）と音声区間。デコードした WAV</translation>
+    </message>
+    <message>
+        <source>Live Link Face stream: replay a capture, record a take</source>
+        <translation>Live Link Face のストリーム: キャプチャを再送し、テイクを記録</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s train/validation/test split of a data set (PyTorch&apos;s, exactly)</source>
+        <translation>データセットの論文どおりの学習・検証・テスト分割（PyTorch と完全に同じ）</translation>
+    </message>
+    <message>
+        <source>train the paper&apos;s GRUNetPack (PyTorch-exact) and evaluate it on the test split</source>
+        <translation>論文の GRUNetPack を学習し（PyTorch と同じ結果）、テスト分割で評価</translation>
+    </message>
 </context>
 <context>
     <name>aubs::cli::Main</name>
@@ -2259,16 +2886,12 @@ Exit codes: 0 success, 1 internal failure, 2 bad input or usage.
 <context>
     <name>aubs::cli::Support</name>
     <message>
-        <source>--jobs expects a whole number of at least 1, got &apos;%1&apos;</source>
-        <translation>--jobs には 1 以上の整数が必要ですが、&apos;%1&apos; でした</translation>
+        <source>--shard expects K/N with 1 &lt;= K &lt;= N &lt;= 100000, got &apos;%1&apos;</source>
+        <translation>--shard には 1 &lt;= K &lt;= N &lt;= 100000 の K/N が必要ですが、&apos;%1&apos; でした</translation>
     </message>
     <message>
-        <source>--shard expects K/N with 1 &lt;= K &lt;= N, got &apos;%1&apos;</source>
-        <translation>--shard には 1 &lt;= K &lt;= N の K/N が必要ですが、&apos;%1&apos; でした</translation>
-    </message>
-    <message>
-        <source>%1 expects a positive number, got &apos;%2&apos;</source>
-        <translation>%1 には正の数値が必要ですが、&apos;%2&apos; でした</translation>
+        <source>%1: expected a number in %2, got %3</source>
+        <translation>%1: %2 の範囲の数が必要ですが、%3 でした</translation>
     </message>
 </context>
 <context>
@@ -2373,17 +2996,9 @@ Exit codes: 0 success, 1 internal failure, 2 bad input or usage.
         <source>--threshold applies to --openface only</source>
         <translation>--threshold は --openface にだけ使えます</translation>
     </message>
-    <message>
-        <source>--threshold needs a number</source>
-        <translation>--threshold には数値が必要です</translation>
-    </message>
 </context>
 <context>
     <name>aubs::cli::annotate</name>
-    <message>
-        <source>--%1 needs a number &gt;= 0</source>
-        <translation>--%1 には 0 以上の数値が必要です</translation>
-    </message>
     <message>
         <source>auto needs --out FILE.eaf</source>
         <translation>auto には --out FILE.eaf が必要です</translation>
@@ -2415,10 +3030,6 @@ Exit codes: 0 success, 1 internal failure, 2 bad input or usage.
     <message>
         <source>export needs --eaf FILE and --out FILE (.tsv, .txt or .csv)</source>
         <translation>export には --eaf FILE と --out FILE（.tsv、.txt、.csv）が必要です</translation>
-    </message>
-    <message>
-        <source>cannot write: %1</source>
-        <translation>書き込めません: %1</translation>
     </message>
     <message>
         <source>info needs --eaf FILE</source>
@@ -2499,6 +3110,85 @@ Exit codes: 0 success, 1 internal failure, 2 bad input or usage.
     <message>
         <source>unknown action &apos;%1&apos; (auto, export or info)</source>
         <translation>不明な動作 &apos;%1&apos; です（auto、export、info）</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::audio</name>
+    <message>
+        <source>--%1 needs a level in dBFS between -120 and 0</source>
+        <translation>--%1 には -120〜0 の dBFS のレベルが必要です</translation>
+    </message>
+    <message>
+        <source>The video or audio file.</source>
+        <translation>ビデオまたは音声のファイル。</translation>
+    </message>
+    <message>
+        <source>The container&apos;s audio stream index (default: FFmpeg&apos;s best).</source>
+        <translation>コンテナの音声ストリーム番号（既定: FFmpeg が選ぶ最良のもの）。</translation>
+    </message>
+    <message>
+        <source>Write time,rms_dbfs,momentary_lufs per 10 ms frame.</source>
+        <translation>10 ms ごとに time,rms_dbfs,momentary_lufs を書き出します。</translation>
+    </message>
+    <message>
+        <source>Write the voice activity as the tier &quot;speech&quot;.</source>
+        <translation>音声区間をティア &quot;speech&quot; として書き出します。</translation>
+    </message>
+    <message>
+        <source>Write the decoded stream as 32-bit float WAV.</source>
+        <translation>デコードしたストリームを 32 ビット浮動小数点の WAV として書き出します。</translation>
+    </message>
+    <message>
+        <source>Voice activity onset level (default: from the file).</source>
+        <translation>音声区間の開始レベル（既定: ファイルから決めます）。</translation>
+    </message>
+    <message>
+        <source>Voice activity release level (default: onset - 6 dB).</source>
+        <translation>音声区間の終了レベル（既定: 開始レベル - 6 dB）。</translation>
+    </message>
+    <message>
+        <source>Print the summary as JSON.</source>
+        <translation>要約を JSON で表示します。</translation>
+    </message>
+    <message>
+        <source>Measures the audio stream of FILE: overall RMS and peak level (dBFS), EBU R128 integrated loudness
+(LUFS) and loudness range (LU), and voice activity (energy with hysteresis). Times are on the
+recording&apos;s clock: the stream&apos;s start relative to the video&apos;s first frame is added.</source>
+        <translation>FILE の音声ストリームを測ります: 全体の RMS とピークレベル（dBFS）、EBU R128 の統合ラウドネス
+（LUFS）とラウドネスレンジ（LU）、音声区間（ヒステリシス付きのエネルギー）。時刻は収録の
+時計に合わせます: ビデオの最初のフレームに対するストリームの開始を足します。</translation>
+    </message>
+    <message>
+        <source>no --in FILE given (see --help)</source>
+        <translation>--in FILE が指定されていません（--help を参照）</translation>
+    </message>
+    <message>
+        <source>--stream needs a stream index &gt;= 0</source>
+        <translation>--stream には 0 以上のストリーム番号が必要です</translation>
+    </message>
+    <message>
+        <source>seconds measured</source>
+        <translation>測った秒数</translation>
+    </message>
+    <message>
+        <source>  stream %1: %2, %3 Hz, %4 channels, %5 s, %6 ms after the video</source>
+        <translation>  ストリーム %1: %2、%3 Hz、%4 チャンネル、%5 秒、ビデオの %6 ms 後</translation>
+    </message>
+    <message>
+        <source>  level    RMS %1 dBFS, peak %2 dBFS</source>
+        <translation>  レベル   RMS %1 dBFS、ピーク %2 dBFS</translation>
+    </message>
+    <message>
+        <source>  R128     %1 LUFS integrated, range %2 LU</source>
+        <translation>  R128     統合 %1 LUFS、レンジ %2 LU</translation>
+    </message>
+    <message>
+        <source>  speech   %1 s in %2 intervals, %3 dBFS (onset %4, release %5 dBFS)</source>
+        <translation>  発話     %2 区間で %1 秒、%3 dBFS（開始 %4、終了 %5 dBFS）</translation>
+    </message>
+    <message>
+        <source>aubs audio: %1: %2 damaged packets skipped</source>
+        <translation>aubs audio: %1: 壊れたパケット %2 個を読み飛ばしました</translation>
     </message>
 </context>
 <context>
@@ -2666,10 +3356,6 @@ Live Link Face の CSV または論文の 52 列の CSV に変換します。入
         <translation>注記</translation>
     </message>
     <message>
-        <source>Track, video or timecode-table files.</source>
-        <translation>トラック、動画、またはタイムコード表のファイル。</translation>
-    </message>
-    <message>
         <source>Print a JSON array, one object per file.</source>
         <translation>ファイルごとに 1 つのオブジェクトを持つ JSON 配列を出力します。</translation>
     </message>
@@ -2682,20 +3368,98 @@ Live Link Face の CSV または論文の 52 列の CSV に変換します。入
         <translation>レートのないファイルの公称レート（Hz）（既定: 形式の既定値）。</translation>
     </message>
     <message>
-        <source>Reports what each file is and holds: detected format, channels, samples, rate (Hz), duration (s),
-invalid samples and their spans (first-last sample index), and what the reader inferred.
-Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be read.</source>
-        <translation>各ファイルが何で何を含むかを報告します: 判定した形式、チャンネル、サンプル、レート（Hz）、長さ（秒）、
-無効なサンプルとその区間（最初と最後のサンプル番号）、リーダーが推定したこと。
-動画: フレーム数、fps、長さ、解像度。読めないファイルが 1 つでもあれば終了コード 2。</translation>
-    </message>
-    <message>
         <source>no FILE given (see --help)</source>
         <translation>FILE が指定されていません（--help を参照）</translation>
     </message>
     <message>
         <source>unknown track --format &apos;%1&apos;</source>
         <translation>不明なトラックの --format &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>meshes</source>
+        <translation>メッシュ</translation>
+    </message>
+    <message>
+        <source>%1, %2 vertices, %3 triangles, %4 morph targets</source>
+        <translation>%1、頂点 %2、三角形 %3、モーフターゲット %4</translation>
+    </message>
+    <message>
+        <source>%1: %2 vertices, %3 morph targets (%4 ARKit)</source>
+        <translation>%1: 頂点 %2、モーフターゲット %3（ARKit %4）</translation>
+    </message>
+    <message>
+        <source>(unnamed)</source>
+        <translation>（名前なし）</translation>
+    </message>
+    <message>
+        <source>size</source>
+        <translation>サイズ</translation>
+    </message>
+    <message>
+        <source>%1 x %2 x %3 (model units); face %4 x %5 x %6%7</source>
+        <translation>%1 x %2 x %3（モデル単位）。顔 %4 x %5 x %6%7</translation>
+    </message>
+    <message>
+        <source>: a figure, framed on its face</source>
+        <translation>: 全身のモデル。顔を中心に表示します</translation>
+    </message>
+    <message>
+        <source>ARKit</source>
+        <translation>ARKit</translation>
+    </message>
+    <message>
+        <source>%1 of 52 shapes driven</source>
+        <translation>52 シェイプのうち %1 を駆動</translation>
+    </message>
+    <message>
+        <source>missing</source>
+        <translation>欠落</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>なし</translation>
+    </message>
+    <message>
+        <source>mapped</source>
+        <translation>対応付け</translation>
+    </message>
+    <message>
+        <source>%1 target names%2</source>
+        <translation>ターゲット名 %1 個%2</translation>
+    </message>
+    <message>
+        <source>; renamed: </source>
+        <translation>。名前の変換: </translation>
+    </message>
+    <message>
+        <source>unmapped</source>
+        <translation>未対応</translation>
+    </message>
+    <message>
+        <source>audio</source>
+        <translation>音声</translation>
+    </message>
+    <message>
+        <source>stream %1: %2%3, %4 Hz, %5 channels, %6 s, starts at %7 s (%8 ms after the video)</source>
+        <translation>ストリーム %1: %2%3、%4 Hz、%5 チャンネル、%6 秒、%7 秒に開始（ビデオの %8 ms 後）</translation>
+    </message>
+    <message>
+        <source> (no decoder)</source>
+        <translation>（デコーダーなし）</translation>
+    </message>
+    <message>
+        <source>Track, video, timecode-table or avatar (glTF) files.</source>
+        <translation>トラック、ビデオ、タイムコード表、またはアバター（glTF）のファイル。</translation>
+    </message>
+    <message>
+        <source>Reports what each file is and holds: detected format, channels, samples, rate (Hz), duration (s),
+invalid samples and their spans (first-last sample index), and what the reader inferred.
+Videos: frames, fps, duration and resolution. Avatars (.glb, .gltf): meshes, vertices, morph
+targets, the ARKit shape each drives and which of the 52 none does. Exit 2 when any file cannot be read.</source>
+        <translation>各ファイルが何で、何を含むかを報告します: 検出した形式、チャンネル、サンプル数、レート（Hz）、長さ（秒）、
+無効なサンプルとその範囲（最初と最後のサンプル番号）、読み込み時に推定したこと。
+ビデオ: フレーム数、fps、長さ、解像度。アバター（.glb、.gltf）: メッシュ、頂点、モーフ
+ターゲット、それぞれが駆動する ARKit シェイプ、52 のうちどれも駆動しないもの。読めないファイルがあれば終了コード 2。</translation>
     </message>
 </context>
 <context>
@@ -2711,10 +3475,6 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
     <message>
         <source>unknown --method &apos;%1&apos; (one of: %2)</source>
         <translation>不明な --method &apos;%1&apos; です（%2 のいずれか）</translation>
-    </message>
-    <message>
-        <source>--min-overlap is a fraction of the shorter track, at most 1</source>
-        <translation>--min-overlap は短い方のトラックに対する割合で、1 以下です</translation>
     </message>
     <message>
         <source>method      %1</source>
@@ -2864,12 +3624,421 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
         <source>--openface-dir and --arkit-dir go together</source>
         <translation>--openface-dir と --arkit-dir は一緒に指定します</translation>
     </message>
+    <message>
+        <source>--out writes the batch lag table; one pair prints its lag (--json for JSON)</source>
+        <translation>--out はバッチのラグ表を書き出します。1 組の場合はそのラグを表示します（JSON は --json）</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::live</name>
+    <message>
+        <source>%1 expects a port number from 0 to 65535, got &apos;%2&apos;</source>
+        <translation>%1 には 0〜65535 のポート番号が必要ですが、'%2' でした</translation>
+    </message>
+    <message>
+        <source>%1 expects an IPv4 or IPv6 address, got &apos;%2&apos;</source>
+        <translation>%1 には IPv4 か IPv6 のアドレスが必要ですが、'%2' でした</translation>
+    </message>
+    <message>
+        <source>--to expects HOST:PORT, got &apos;%1&apos;</source>
+        <translation>--to には HOST:PORT が必要ですが、'%1' でした</translation>
+    </message>
+    <message>
+        <source>Raw capture (datagrams back to back, as nc -ul writes them).</source>
+        <translation>生キャプチャ（nc -ul が書くようにデータグラムを続けたもの）。</translation>
+    </message>
+    <message>
+        <source>Receiver to send to (default 127.0.0.1:11111).</source>
+        <translation>送り先の受信側（既定 127.0.0.1:11111）。</translation>
+    </message>
+    <message>
+        <source>Sends a raw Live Link Face capture to a receiver (the studio, aubs live record, Unreal)
+at its original pace: each packet at its phone frame time, in the file&apos;s order.</source>
+        <translation>Live Link Face の生キャプチャを受信側（スタジオ、aubs live record、Unreal）に
+元のペースで送ります: 各パケットを端末のフレーム時刻に、ファイルの順で。</translation>
+    </message>
+    <message>
+        <source>expected one CAPTURE (see --help)</source>
+        <translation>CAPTURE を 1 つ指定してください（--help を参照）</translation>
+    </message>
+    <message>
+        <source>--to needs a port other than 0</source>
+        <translation>--to には 0 以外のポートが必要です</translation>
+    </message>
+    <message>
+        <source>aubs live send: %1 packets of %2 subject(s), %3 s, to %4 port %5</source>
+        <translation>aubs live send: %2 サブジェクトの %1 パケット、%3 秒、%4 のポート %5 へ</translation>
+    </message>
+    <message>
+        <source>packets sent</source>
+        <translation>送ったパケット</translation>
+    </message>
+    <message>
+        <source>aubs live send: %1 packets sent; the latest left %2 ms after its time</source>
+        <translation>aubs live send: %1 パケットを送りました。最も遅れたものは予定の %2 ms 後に出ました</translation>
+    </message>
+    <message>
+        <source>subject %1 (%2) from %3: %4 packets (%5 header-only), %6 frames, %7 lost, %8 repeated, %9 out of order</source>
+        <translation>%3 からのサブジェクト %1（%2）: %4 パケット（ヘッダーのみ %5）、%6 フレーム、欠落 %7、重複 %8、順序違い %9</translation>
+    </message>
+    <message>
+        <source>datagrams: %1 received, %2 refused%3</source>
+        <translation>データグラム: 受信 %1、拒否 %2%3</translation>
+    </message>
+    <message>
+        <source>last refused: %1</source>
+        <translation>最後の拒否: %1</translation>
+    </message>
+    <message>
+        <source>take written: %1</source>
+        <translation>テイクを書きました: %1</translation>
+    </message>
+    <message>
+        <source>Address to listen on (default: every IPv4 and IPv6 address).</source>
+        <translation>待ち受けるアドレス（既定: すべての IPv4 と IPv6 アドレス）。</translation>
+    </message>
+    <message>
+        <source>UDP port to listen on (default 11111, Live Link Face&apos;s; 0: any free port).</source>
+        <translation>待ち受ける UDP ポート（既定 11111、Live Link Face のもの。0: 空いている任意のポート）。</translation>
+    </message>
+    <message>
+        <source>Seconds to record (at most 86400).</source>
+        <translation>記録する秒数（最大 86400）。</translation>
+    </message>
+    <message>
+        <source>Take folder to create (one folder per phone inside).</source>
+        <translation>作成するテイクのフォルダー（中に端末ごとのフォルダー）。</translation>
+    </message>
+    <message>
+        <source>Slate name of the take (default aubs).</source>
+        <translation>テイクのスレート名（既定 aubs）。</translation>
+    </message>
+    <message>
+        <source>Also record this camera (a V4L2 device such as /dev/video0, or a video file as a stand-in).</source>
+        <translation>このカメラも記録します（/dev/video0 などの V4L2 デバイス、または代わりのビデオファイル）。</translation>
+    </message>
+    <message>
+        <source>Receives Live Link Face&apos;s stream for a while and writes what arrives as a take folder in
+the app&apos;s layout (CSV, frame_log.csv with the host clock, take.json) per phone.</source>
+        <translation>Live Link Face のストリームをしばらく受信し、届いたものを端末ごとにアプリの
+レイアウトのテイクフォルダー（CSV、ホストクロック付きの frame_log.csv、take.json）として書きます。</translation>
+    </message>
+    <message>
+        <source>expected --duration and --out (see --help)</source>
+        <translation>--duration と --out が必要です（--help を参照）</translation>
+    </message>
+    <message>
+        <source>--duration is at most %1 s, got %2</source>
+        <translation>--duration は最大 %1 秒ですが、%2 でした</translation>
+    </message>
+    <message>
+        <source>aubs live record: subject %1 from %2</source>
+        <translation>aubs live record: %2 からのサブジェクト %1</translation>
+    </message>
+    <message>
+        <source>aubs live record: listening on %1 port %2 for %3 s</source>
+        <translation>aubs live record: %1 のポート %2 で %3 秒待ち受けます</translation>
+    </message>
+    <message>
+        <source>aubs live record: subject %1 has sent nothing for %2 s</source>
+        <translation>aubs live record: サブジェクト %1 から %2 秒間何も届いていません</translation>
+    </message>
+    <message>
+        <source>camera: %1 frames</source>
+        <translation>カメラ: %1 フレーム</translation>
+    </message>
+    <message>
+        <source>no Live Link Face sample arrived in %1 s: nothing recorded</source>
+        <translation>%1 秒間 Live Link Face のサンプルが届きませんでした: 何も記録していません</translation>
+    </message>
+    <message>
+        <source>no Live Link Face sample arrived in %1 s: only the camera&apos;s video was recorded (%2)</source>
+        <translation>%1 秒間 Live Link Face のサンプルが届きませんでした: カメラのビデオだけを記録しました（%2）</translation>
+    </message>
+    <message>
+        <source>project: %1</source>
+        <translation>プロジェクト: %1</translation>
+    </message>
+    <message>
+        <source>aubs live send CAPTURE --to HOST:PORT      replay a raw capture at its pace
+aubs live record --port P --duration S --out DIR   record a take from the stream</source>
+        <translation>aubs live send CAPTURE --to HOST:PORT      生キャプチャを元のペースで再送
+aubs live record --port P --duration S --out DIR   ストリームからテイクを記録</translation>
+    </message>
+    <message>
+        <source>expected &apos;send&apos; or &apos;record&apos; (see aubs live --help), got &apos;%1&apos;</source>
+        <translation>'send' か 'record' が必要ですが（aubs live --help を参照）、'%1' でした</translation>
+    </message>
 </context>
 <context>
     <name>aubs::cli::render</name>
     <message>
         <source>not built in: this aubs was built without VTK (AUBS_BUILD_GUI=OFF); use a build with the studio to render avatars</source>
         <translation>組み込まれていません: この aubs は VTK なし（AUBS_BUILD_GUI=OFF）でビルドされました。アバターの描画にはスタジオ付きのビルドを使ってください</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::split</name>
+    <message>
+        <source>A text file of recording keys, one per line (any order), or a data set&apos;s folder (its recordings keyed &lt;participant&gt;!&lt;volume&gt;!&lt;script&gt; from the file names, as the dataset panel keys them).</source>
+        <translation>収録キーを 1 行に 1 つ（順不同）書いたテキストファイル、またはデータセットのフォルダー（データセットパネルと同じく、ファイル名から &lt;participant&gt;!&lt;volume&gt;!&lt;script&gt; のキーを付けます）。</translation>
+    </message>
+    <message>
+        <source>Seed of torch.Generator().manual_seed (default 42, the paper&apos;s).</source>
+        <translation>torch.Generator().manual_seed のシード（既定 42、論文のもの）。</translation>
+    </message>
+    <message>
+        <source>Train, validation and test fractions (default the paper&apos;s 0.7,0.1,0.2).</source>
+        <translation>学習、検証、テストの割合（既定は論文の 0.7,0.1,0.2）。</translation>
+    </message>
+    <message>
+        <source>recording (the paper&apos;s split of the sorted keys) or participant (the sorted participants are split, each with all its recordings: no speaker in two parts).</source>
+        <translation>recording（並べたキーを論文どおりに分割）または participant（並べた参加者を分割し、それぞれの収録をすべて付ける: 2 つの部分にまたがる話者はいません）。</translation>
+    </message>
+    <message>
+        <source>Print {&quot;train&quot;: [...], &quot;validation&quot;: [...], &quot;test&quot;: [...]}.</source>
+        <translation>{"train": [...], "validation": [...], "test": [...]} を表示します。</translation>
+    </message>
+    <message>
+        <source>Splits recording keys into train, validation and test parts as the paper&apos;s code did:
+the keys sorted, then PyTorch&apos;s random_split(keys, [0.7, 0.1, 0.2],
+generator=torch.Generator().manual_seed(42)), reproduced exactly (3,750 keys give
+2,625 / 375 / 750). Without --json prints one line per key: part, tab, key.</source>
+        <translation>論文のコードと同じく、収録キーを学習・検証・テストに分けます:
+キーを並べ、PyTorch の random_split(keys, [0.7, 0.1, 0.2],
+generator=torch.Generator().manual_seed(42)) を正確に再現します（3,750 キーで
+2,625 / 375 / 750）。--json がなければ 1 キー 1 行で表示します: 部分、タブ、キー。</translation>
+    </message>
+    <message>
+        <source>--keys FILE_OR_DIR is required</source>
+        <translation>--keys FILE_OR_DIR が必要です</translation>
+    </message>
+    <message>
+        <source>--seed expects a non-negative integer, got &apos;%1&apos;</source>
+        <translation>--seed には 0 以上の整数が必要ですが、'%1' でした</translation>
+    </message>
+    <message>
+        <source>--by is recording or participant, got &apos;%1&apos;</source>
+        <translation>--by は recording か participant ですが、'%1' でした</translation>
+    </message>
+    <message>
+        <source>aubs split: ignored (no recording key in its name): %1</source>
+        <translation>aubs split: 無視しました（名前に収録キーがありません）: %1</translation>
+    </message>
+    <message>
+        <source>aubs split: %1 train, %2 validation, %3 test</source>
+        <translation>aubs split: 学習 %1、検証 %2、テスト %3</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::cli::train</name>
+    <message>
+        <source>Corrected pairs as `aubs lag --export-aligned DIR` writes them (DIR/au, DIR/ground_truth).</source>
+        <translation>`aubs lag --export-aligned DIR` が書く補正済みペア（DIR/au、DIR/ground_truth）。</translation>
+    </message>
+    <message>
+        <source>OpenFace CSVs (the paper&apos;s names), paired with --arkit-dir, lag-corrected on the way.</source>
+        <translation>OpenFace の CSV（論文の名前）。--arkit-dir と組にし、その場でラグを補正します。</translation>
+    </message>
+    <message>
+        <source>ARKit captures (the paper&apos;s names).</source>
+        <translation>ARKit のキャプチャ（論文の名前）。</translation>
+    </message>
+    <message>
+        <source>paper (random_split of the sorted keys, PyTorch&apos;s exactly), participant (no speaker in two parts) or a JSON file {&quot;train&quot;: [...], &quot;validation&quot;: [...], &quot;test&quot;: [...]} (aubs split --json).</source>
+        <translation>paper（並べたキーの random_split、PyTorch と完全に同じ）、participant（2 つの部分にまたがる話者なし）、または JSON ファイル {"train": [...], "validation": [...], "test": [...]}（aubs split --json）。</translation>
+    </message>
+    <message>
+        <source>Seed of the split (default 42, the paper&apos;s).</source>
+        <translation>分割のシード（既定 42、論文のもの）。</translation>
+    </message>
+    <message>
+        <source>Train, validation and test fractions (default 0.7,0.1,0.2).</source>
+        <translation>学習、検証、テストの割合（既定 0.7,0.1,0.2）。</translation>
+    </message>
+    <message>
+        <source>GRU hidden size (default 256).</source>
+        <translation>GRU の隠れ層のサイズ（既定 256）。</translation>
+    </message>
+    <message>
+        <source>Sequences per batch (default 8).</source>
+        <translation>バッチあたりのシーケンス数（既定 8）。</translation>
+    </message>
+    <message>
+        <source>rmse (sqrt(MSE + 1e-7), the default), mse or l1, per sequence, summed over the batch.</source>
+        <translation>rmse（sqrt(MSE + 1e-7)、既定）、mse または l1。シーケンスごとに計算し、バッチで合計します。</translation>
+    </message>
+    <message>
+        <source>Adam&apos;s learning rate (default 1e-3).</source>
+        <translation>Adam の学習率（既定 1e-3）。</translation>
+    </message>
+    <message>
+        <source>Adam&apos;s L2 weight decay (default 0).</source>
+        <translation>Adam の L2 重み減衰（既定 0）。</translation>
+    </message>
+    <message>
+        <source>none, step (StepLR), multistep (MultiStepLR) or cosine (CosineAnnealingLR).</source>
+        <translation>none、step（StepLR）、multistep（MultiStepLR）または cosine（CosineAnnealingLR）。</translation>
+    </message>
+    <message>
+        <source>StepLR&apos;s step_size in epochs (default 30).</source>
+        <translation>StepLR の step_size（エポック、既定 30）。</translation>
+    </message>
+    <message>
+        <source>MultiStepLR&apos;s milestones (default 30,60,90).</source>
+        <translation>MultiStepLR の milestones（既定 30,60,90）。</translation>
+    </message>
+    <message>
+        <source>StepLR / MultiStepLR factor (default 0.1).</source>
+        <translation>StepLR / MultiStepLR の係数（既定 0.1）。</translation>
+    </message>
+    <message>
+        <source>CosineAnnealingLR&apos;s T_max in epochs (default 100).</source>
+        <translation>CosineAnnealingLR の T_max（エポック、既定 100）。</translation>
+    </message>
+    <message>
+        <source>Epochs without a lower validation loss before stopping (default 10).</source>
+        <translation>検証損失が下がらないまま止めるまでのエポック数（既定 10）。</translation>
+    </message>
+    <message>
+        <source>At most this many epochs (default 100).</source>
+        <translation>最大エポック数（既定 100）。</translation>
+    </message>
+    <message>
+        <source>Dropout of the linear layer&apos;s outputs while training (default 0.1).</source>
+        <translation>学習中の線形層の出力のドロップアウト（既定 0.1）。</translation>
+    </message>
+    <message>
+        <source>Start from this GRUNetPack checkpoint instead of N(0, 0.01).</source>
+        <translation>N(0, 0.01) の代わりにこの GRUNetPack のチェックポイントから始めます。</translation>
+    </message>
+    <message>
+        <source>paper (a new random batch order every epoch) or none (the split&apos;s order).</source>
+        <translation>paper（エポックごとに新しいランダムなバッチ順）または none（分割の順）。</translation>
+    </message>
+    <message>
+        <source>Seed of the initial weights, batch order and dropout (default 42).</source>
+        <translation>初期重み、バッチ順、ドロップアウトのシード（既定 42）。</translation>
+    </message>
+    <message>
+        <source>Training threads (default 1; the same seed and threads give the same weights).</source>
+        <translation>学習のスレッド数（既定 1。同じシードとスレッド数で同じ重みになります）。</translation>
+    </message>
+    <message>
+        <source>best (the weights of the lowest validation loss, the default) or last (the paper&apos;s notebook).</source>
+        <translation>best（検証損失が最小の重み、既定）または last（論文のノートブック）。</translation>
+    </message>
+    <message>
+        <source>The model&apos;s name in the manifest and the studio.</source>
+        <translation>マニフェストとスタジオでのモデルの名前。</translation>
+    </message>
+    <message>
+        <source>Continue the interrupted run whose state is in DIR (NAME.training beside its --out).</source>
+        <translation>状態が DIR（--out の隣の NAME.training）にある中断した学習を続けます。</translation>
+    </message>
+    <message>
+        <source>Run every configuration of this JSON file (an object of option overrides per entry of &quot;configs&quot;); --out is then a folder and each configuration writes &lt;name&gt;.pth there.</source>
+        <translation>この JSON ファイルのすべての構成を実行します（"configs" の各要素はオプションを上書きするオブジェクト）。このとき --out はフォルダーで、各構成はそこに &lt;name&gt;.pth を書きます。</translation>
+    </message>
+    <message>
+        <source>The model to write: MODEL.pth, with MODEL.aubsmodel, MODEL.test-metrics.json and MODEL.test-predictions/ beside it.</source>
+        <translation>書き出すモデル: MODEL.pth。隣に MODEL.aubsmodel、MODEL.test-metrics.json、MODEL.test-predictions/ を置きます。</translation>
+    </message>
+    <message>
+        <source>Print each configuration&apos;s outcome as JSON at the end.</source>
+        <translation>最後に各構成の結果を JSON で表示します。</translation>
+    </message>
+    <message>
+        <source>--%1 expects a whole number of at least %2, got &apos;%3&apos;</source>
+        <translation>--%1 には %2 以上の整数が必要ですが、'%3' でした</translation>
+    </message>
+    <message>
+        <source>--%1 expects a number in [%2, %3), got &apos;%4&apos;</source>
+        <translation>--%1 には [%2, %3) の数が必要ですが、'%4' でした</translation>
+    </message>
+    <message>
+        <source>--%1 expects a non-negative integer, got &apos;%2&apos;</source>
+        <translation>--%1 には 0 以上の整数が必要ですが、'%2' でした</translation>
+    </message>
+    <message>
+        <source>--%1 is one of %2, got &apos;%3&apos;</source>
+        <translation>--%1 は %2 のいずれかですが、'%3' でした</translation>
+    </message>
+    <message>
+        <source>give either --pairs DIR or both --openface-dir and --arkit-dir</source>
+        <translation>--pairs DIR か、--openface-dir と --arkit-dir の両方を指定してください</translation>
+    </message>
+    <message>
+        <source>--milestones expects epochs separated by commas, got &apos;%1&apos;</source>
+        <translation>--milestones にはカンマ区切りのエポックが必要ですが、'%1' でした</translation>
+    </message>
+    <message>
+        <source>reading the data</source>
+        <translation>データを読み込み中</translation>
+    </message>
+    <message>
+        <source>%1data: %2 train (%3 frames), %4 validation, %5 test recordings</source>
+        <translation>%1データ: 学習 %2 収録（%3 フレーム）、検証 %4 収録、テスト %5 収録</translation>
+    </message>
+    <message>
+        <source>%1epoch %2/%3  train %4  validation %5  lr %6  %7 s%8</source>
+        <translation>%1エポック %2/%3  学習 %4  検証 %5  学習率 %6  %7 秒%8</translation>
+    </message>
+    <message>
+        <source>  best</source>
+        <translation>  最良</translation>
+    </message>
+    <message>
+        <source>aubs train: cancelled; the last finished epoch is kept in %1: continue with --resume %1</source>
+        <translation>aubs train: キャンセルしました。最後に終わったエポックは %1 に残してあります: --resume %1 で続けられます</translation>
+    </message>
+    <message>
+        <source>%1test (%2 recordings, epoch %3 kept: %4): RMSE %5  R2 %6  precision %7  recall %8</source>
+        <translation>%1テスト（%2 収録、採用したエポック %3: %4）: RMSE %5  R2 %6  適合率 %7  再現率 %8</translation>
+    </message>
+    <message>
+        <source>%1wrote %2, %3, %4, %5</source>
+        <translation>%1書き出しました: %2、%3、%4、%5</translation>
+    </message>
+    <message>
+        <source>expected {&quot;configs&quot;: [{&quot;name&quot;: ..., option: value, ...}, ...]} with at least one configuration</source>
+        <translation>少なくとも 1 つの構成を持つ {"configs": [{"name": ..., option: value, ...}, ...]} が必要です</translation>
+    </message>
+    <message>
+        <source>configs[%1] needs a &quot;name&quot; of its own, usable as a file name</source>
+        <translation>configs[%1] にはファイル名に使える独自の "name" が必要です</translation>
+    </message>
+    <message>
+        <source>configs[%1].%2 must be a number or a string</source>
+        <translation>configs[%1].%2 は数か文字列でなければなりません</translation>
+    </message>
+    <message>
+        <source>Trains the paper&apos;s GRUNetPack (GRU 17 -&gt; H, Linear -&gt; 52, Dropout, ReLU) with Adam, early stopping on the
+validation loss, PyTorch&apos;s losses and schedulers, on the paper&apos;s split; prints one line per epoch
+and the test metrics (core/metrics) of the kept weights. The training state is saved after every
+epoch in MODEL.training/; Ctrl+C stops, --resume MODEL.training continues to the same weights.
+Example: aubs train --pairs aligned/ --out GRUNetPack_RMSELoss_whole.pth</source>
+        <translation>論文の GRUNetPack（GRU 17 -&gt; H、Linear -&gt; 52、Dropout、ReLU）を Adam、検証損失による早期終了、
+PyTorch の損失とスケジューラーで、論文の分割で学習します。エポックごとに 1 行と、採用した重みの
+テストの指標（core/metrics）を表示します。学習の状態はエポックごとに MODEL.training/ に保存します。
+Ctrl+C で止まり、--resume MODEL.training で同じ重みまで続けられます。
+例: aubs train --pairs aligned/ --out GRUNetPack_RMSELoss_whole.pth</translation>
+    </message>
+    <message>
+        <source>--out MODEL.pth (or, with --sweep, a folder) is required</source>
+        <translation>--out MODEL.pth（--sweep のときはフォルダー）が必要です</translation>
+    </message>
+    <message>
+        <source>aubs train: --resume continues with the run&apos;s saved options; ignored: %1</source>
+        <translation>aubs train: --resume は保存されたオプションで続けます。無視したもの: %1</translation>
+    </message>
+    <message>
+        <source>cannot create the output folder</source>
+        <translation>出力フォルダーを作れません</translation>
+    </message>
+    <message>
+        <source>configuration %1: %2</source>
+        <translation>構成 %1: %2</translation>
     </message>
 </context>
 <context>
@@ -3251,6 +4420,222 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
     </message>
 </context>
 <context>
+    <name>aubs::live</name>
+    <message>
+        <source>datagram ends at byte %1 inside the length of the %2</source>
+        <translation>データグラムが %2 の長さの途中、バイト %1 で終わっています</translation>
+    </message>
+    <message>
+        <source>%1 length %2 at byte %3 is past the end of the datagram (%4 bytes left)</source>
+        <translation>バイト %3 の %1 の長さ %2 がデータグラムの終わりを超えています（残り %4 バイト）</translation>
+    </message>
+    <message>
+        <source>%1 at byte %2 is not UTF-8</source>
+        <translation>バイト %2 の %1 は UTF-8 ではありません</translation>
+    </message>
+    <message>
+        <source>empty datagram</source>
+        <translation>空のデータグラム</translation>
+    </message>
+    <message>
+        <source>packet version %1, expected %2 (Live Link Face in ARKit mode; MetaHuman Animator streams and other versions are not read)</source>
+        <translation>パケットのバージョンは %1 ですが、%2 が必要です（ARKit モードの Live Link Face。MetaHuman Animator のストリームやほかのバージョンは読みません）</translation>
+    </message>
+    <message>
+        <source>datagram ends at byte %1 inside the frame time (%2 bytes)</source>
+        <translation>データグラムがフレーム時刻（%2 バイト）の途中、バイト %1 で終わっています</translation>
+    </message>
+    <message>
+        <source>frame rate %1/%2 is not a positive rate</source>
+        <translation>フレームレート %1/%2 は正のレートではありません</translation>
+    </message>
+    <message>
+        <source>blend-shape count %1 at byte %2, expected %3</source>
+        <translation>バイト %2 のブレンドシェイプ数は %1 ですが、%3 が必要です</translation>
+    </message>
+    <message>
+        <source>datagram of %1 bytes ends inside the %2 values (needs %3)</source>
+        <translation>%1 バイトのデータグラムが %2 個の値の途中で終わっています（%3 バイト必要）</translation>
+    </message>
+    <message>
+        <source>value %1 (%2) is not a finite number</source>
+        <translation>値 %1（%2）は有限の数ではありません</translation>
+    </message>
+    <message>
+        <source>%1 bytes after the values (a packet ends at byte %2)</source>
+        <translation>値の後ろに %1 バイトあります（パケットはバイト %2 で終わります）</translation>
+    </message>
+    <message>
+        <source>empty capture: no packet</source>
+        <translation>空のキャプチャ: パケットがありません</translation>
+    </message>
+    <message>
+        <source>byte %1: not a Live Link Face packet (%2)</source>
+        <translation>バイト %1: Live Link Face のパケットではありません（%2）</translation>
+    </message>
+    <message>
+        <source>no packet ends where the next could start</source>
+        <translation>次のパケットが始まれる位置で終わるパケットがありません</translation>
+    </message>
+    <message>
+        <source>%1 packets, all header-only: no sample in the capture</source>
+        <translation>%1 パケット、すべてヘッダーのみ: キャプチャにサンプルがありません</translation>
+    </message>
+    <message>
+        <source>raw Live Link Face capture: %1 packets (%2 header-only) from %3 subject(s)</source>
+        <translation>Live Link Face の生キャプチャ: %3 サブジェクトから %1 パケット（ヘッダーのみ %2）</translation>
+    </message>
+    <message>
+        <source>subject %1 read; times from the phone&apos;s frame times at %2 fps</source>
+        <translation>サブジェクト %1 を読みました。時刻は %2 fps の端末のフレーム時刻から</translation>
+    </message>
+    <message>
+        <source>subject %1 not read (one track per file: the first subject with values)</source>
+        <translation>サブジェクト %1 は読みませんでした（1 ファイル 1 トラック: 値のある最初のサブジェクト）</translation>
+    </message>
+    <message>
+        <source>frames: %1 lost, %2 repeated (dropped), %3 out of order (put in place), %4 restarts</source>
+        <translation>フレーム: 欠落 %1、重複 %2（破棄）、順序違い %3（並べ直し）、再開 %4</translation>
+    </message>
+    <message>
+        <source>cannot open: %1</source>
+        <translation>開けません: %1</translation>
+    </message>
+    <message>
+        <source>no host clock time in its first line</source>
+        <translation>最初の行にホストクロックの時刻がありません</translation>
+    </message>
+    <message>
+        <source>a take without any phone&apos;s rows has no project</source>
+        <translation>どの端末の行もないテイクにはプロジェクトがありません</translation>
+    </message>
+    <message>
+        <source>camera</source>
+        <translation>カメラ</translation>
+    </message>
+    <message>
+        <source>cannot write: %1</source>
+        <translation>書き込めません: %1</translation>
+    </message>
+    <message>
+        <source>no take.json: not a take folder</source>
+        <translation>take.json がありません: テイクのフォルダーではありません</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>JSON オブジェクトではありません: %1</translation>
+    </message>
+    <message>
+        <source>%1: a partial last line of %2 bytes cut</source>
+        <translation>%1: 途中で切れた最後の行（%2 バイト）を取り除きました</translation>
+    </message>
+    <message>
+        <source>cannot cut the partial last line: %1</source>
+        <translation>途中で切れた最後の行を取り除けません: %1</translation>
+    </message>
+    <message>
+        <source>the take folder exists and is not empty: a take is never written over another</source>
+        <translation>テイクのフォルダーがすでにあり、空ではありません: テイクをほかのテイクの上に書くことはありません</translation>
+    </message>
+    <message>
+        <source>cannot create the take folder</source>
+        <translation>テイクのフォルダーを作れません</translation>
+    </message>
+    <message>
+        <source>no &apos;csv&apos; naming the take&apos;s CSV: not a take recorded by aubs</source>
+        <translation>テイクの CSV を示す &apos;csv&apos; がありません: aubs で録ったテイクではありません</translation>
+    </message>
+    <message>
+        <source>frame_log.csv: %1 line(s) without their row dropped</source>
+        <translation>frame_log.csv: 対応する行のない %1 行を破棄しました</translation>
+    </message>
+    <message>
+        <source>%1 lines for %2 rows: the frame log was not written by aubs</source>
+        <translation>%2 行に対して %1 行: このフレームログは aubs が書いたものではありません</translation>
+    </message>
+    <message>
+        <source>take recovered: %1 rows</source>
+        <translation>テイクを復元しました: %1 行</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: not recovered: %2</source>
+        <translation>%1: 復元できませんでした: %2</translation>
+    </message>
+    <message>
+        <source>cannot open the video file standing in for a camera</source>
+        <translation>カメラの代わりのビデオファイルを開けません</translation>
+    </message>
+    <message>
+        <source>cannot open the camera (V4L2): no such device, or it is in use</source>
+        <translation>カメラ（V4L2）を開けません: デバイスがないか、使用中です</translation>
+    </message>
+    <message>
+        <source>the camera reports a frame size of %1 x %2</source>
+        <translation>カメラが報告するフレームサイズは %1 x %2 です</translation>
+    </message>
+    <message>
+        <source>cannot create the folder</source>
+        <translation>フォルダーを作れません</translation>
+    </message>
+    <message>
+        <source>cannot write a Motion-JPEG AVI here</source>
+        <translation>ここには Motion-JPEG の AVI を書き込めません</translation>
+    </message>
+    <message>
+        <source>the camera stand-in %1 ended after %2 frames: video stopped, the take goes on</source>
+        <translation>カメラの代わりの %1 が %2 フレームで終わりました: ビデオを止めました。テイクは続きます</translation>
+    </message>
+    <message>
+        <source>the camera %1 stopped delivering frames after %2: video stopped, the take goes on</source>
+        <translation>カメラ %1 は %2 の後にフレームを送らなくなりました: ビデオを止めました。テイクは続きます</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2; video stopped, the take goes on</source>
+        <translation>%1: 書き込めません: %2。ビデオを止めました。テイクは続きます</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::live::CaptureSender</name>
+    <message>
+        <source>cannot send packet %1 to %2 port %3: %4</source>
+        <translation>パケット %1 を %2 のポート %3 に送れません: %4</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::live::Receiver</name>
+    <message>
+        <source>cannot listen on %1 port %2: %3</source>
+        <translation>%1 のポート %2 で待ち受けできません: %3</translation>
+    </message>
+    <message>
+        <source>datagram of %1 bytes from %2 dropped: %3</source>
+        <translation>%2 からの %1 バイトのデータグラムを破棄しました: %3</translation>
+    </message>
+    <message>
+        <source>subject &apos;%1&apos; from %2 ignored: already %3 subjects</source>
+        <translation>%2 からのサブジェクト &apos;%1&apos; を無視しました: すでに %3 サブジェクトあります</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::live::TakeRecorder</name>
+    <message>
+        <source>the take folder exists and is not empty: a take is never written over another</source>
+        <translation>テイクのフォルダーがすでにあり、空ではありません: テイクをほかのテイクの上に書くことはありません</translation>
+    </message>
+    <message>
+        <source>cannot create the take folder</source>
+        <translation>テイクのフォルダーを作れません</translation>
+    </message>
+    <message>
+        <source>recording of subject %1 stopped, the rows so far are kept: %2</source>
+        <translation>サブジェクト %1 の記録を止めました。ここまでの行は残します: %2</translation>
+    </message>
+</context>
+<context>
     <name>aubs::metrics</name>
     <message>
         <source>not an `aubs metrics --json` output (expected &quot;tool&quot;: &quot;aubs metrics&quot; and a &quot;recordings&quot; array)</source>
@@ -3279,10 +4664,6 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
     <message>
         <source>&apos;%1&apos; is not a number (column %2)</source>
         <translation>&apos;%1&apos; は数値ではありません（%2 列目）</translation>
-    </message>
-    <message>
-        <source>cannot write: %1</source>
-        <translation>書き込めません: %1</translation>
     </message>
     <message>
         <source>prediction</source>
@@ -3329,32 +4710,12 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
         <translation>フレーム %1 は %2x%3 ですが、%4 のものは %5x%6 です。両方を同じサイズで描画してください</translation>
     </message>
     <message>
-        <source>cannot be written as an MPEG-4 video</source>
-        <translation>MPEG-4 の動画として書き出せません</translation>
-    </message>
-    <message>
         <source>label (recordings)</source>
         <translation>ラベル（収録）</translation>
-    </message>
-    <message>
-        <source>no such file</source>
-        <translation>そのようなファイルはありません</translation>
-    </message>
-    <message>
-        <source>cannot be opened as a video</source>
-        <translation>動画として開けません</translation>
     </message>
 </context>
 <context>
     <name>aubs::report</name>
-    <message>
-        <source>no column &apos;%1&apos;; expected the lag table of `aubs lag --out` (max_lag, delay_ms, max_corr, ...)</source>
-        <translation>列「%1」がありません。`aubs lag --out` のラグ表（max_lag, delay_ms, max_corr, ...）が必要です</translation>
-    </message>
-    <message>
-        <source>expected a number in column &apos;%1&apos;</source>
-        <translation>列「%1」には数値が必要です</translation>
-    </message>
     <message>
         <source>Summary</source>
         <translation>概要</translation>
@@ -3376,16 +4737,8 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
         <translation>フレーム</translation>
     </message>
     <message>
-        <source>paper (per recording)</source>
-        <translation>論文（収録ごと）</translation>
-    </message>
-    <message>
         <source>frame-weighted</source>
         <translation>フレーム加重</translation>
-    </message>
-    <message>
-        <source>Paper average: the mean over recordings, each counting once, as the paper reports it; brackets: %1% bootstrap interval over recordings (%2 resamples, seed %3). Frame-weighted: each recording weighs by its frames.</source>
-        <translation>論文の平均: 各収録を 1 回ずつ数えた収録間の平均（論文の報告どおり）。括弧内: 収録に対する %1% ブートストラップ区間（リサンプル %2 回、シード %3）。フレーム加重: 各収録をフレーム数で重み付け。</translation>
     </message>
     <message>
         <source>Per recording, over the flattened frames × 52 values: RMSE = sqrt(mean((p − t)²) + 1e-7) (the paper&apos;s RMSELoss), MAE = mean |p − t|, R² = 1 − Σ(t − p)² / Σ(t − mean t)² (torchmetrics R2Score on the flat vector, one pooled value), cosine similarity of the flat vectors; activation precision = #(p and t active) / #(p active), recall = #(p and t active) / #(t active), %1. Frames compared in %2 mode: %3.</source>
@@ -3544,10 +4897,6 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
         <translation>|誤差|</translation>
     </message>
     <message>
-        <source>Rows in Live Link Face order (eyes, jaw, mouth, brows, cheeks, nose, tongue); colour scale to the largest error.</source>
-        <translation>行は Live Link Face の順（目、顎、口、眉、頬、鼻、舌）。色の尺度は最大誤差に合わせています。</translation>
-    </message>
-    <message>
         <source>Key</source>
         <translation>キー</translation>
     </message>
@@ -3700,10 +5049,6 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
         <translation>入力ファイル %1 個。</translation>
     </message>
     <message>
-        <source>cannot write: %1</source>
-        <translation>書き込めません: %1</translation>
-    </message>
-    <message>
         <source>%1 recordings, prediction sets %2, %3 mode · aubs %4 · %5</source>
         <translation>収録 %1 件、予測セット %2、%3 モード · aubs %4 · %5</translation>
     </message>
@@ -3798,6 +5143,26 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
     <message>
         <source>agreement</source>
         <translation>一致度</translation>
+    </message>
+    <message>
+        <source>paper mean</source>
+        <translation>論文の平均</translation>
+    </message>
+    <message>
+        <source>%1% interval</source>
+        <translation>%1% 区間</translation>
+    </message>
+    <message>
+        <source>Paper mean: the mean over recordings, each counting once, as the paper reports it; interval: %1% bootstrap interval of that mean over recordings (%2 resamples, seed %3). Frame-weighted: each recording weighs by its frames.</source>
+        <translation>論文の平均: 論文の報告どおり、各収録を 1 回ずつ数えた収録の平均。区間: その平均の収録に対する %1% ブートストラップ区間（リサンプル %2 回、シード %3）。フレーム加重: 各収録をフレーム数で重み付け。</translation>
+    </message>
+    <message>
+        <source>Rows in Live Link Face order (eyes, jaw, mouth, brows, cheeks, nose, tongue); colour scale to the largest error.%1</source>
+        <translation>行は Live Link Face の順（目、顎、口、眉、頬、鼻、舌）。色の目盛りは最大の誤差まで。%1</translation>
+    </message>
+    <message>
+        <source> Each column is the largest error of its %1 frames.</source>
+        <translation> 各列はその %1 フレームのうち最大の誤差です。</translation>
     </message>
 </context>
 <context>
@@ -4257,24 +5622,320 @@ Videos: frames, fps, duration and resolution. Exit 2 when any file cannot be rea
         <source>Lag</source>
         <translation>ラグ</translation>
     </message>
+    <message>
+        <source>Audio</source>
+        <translation>音声</translation>
+    </message>
+    <message>
+        <source>Live</source>
+        <translation>ライブ</translation>
+    </message>
+    <message>
+        <source>Training</source>
+        <translation>学習</translation>
+    </message>
 </context>
 <context>
-    <name>aubs::studio::ReportExport</name>
+    <name>aubs::train::JsonFile</name>
     <message>
-        <source>cannot write: %1</source>
-        <translation>書き込めません: %1</translation>
+        <source>JSON error at byte %1: %2</source>
+        <translation>バイト %1 の JSON エラー: %2</translation>
     </message>
     <message>
-        <source>The recording needs a ground-truth track and at least one prediction track.</source>
-        <translation>収録には正解データのトラックと少なくとも 1 つの予測のトラックが必要です。</translation>
+        <source>cannot open: %1</source>
+        <translation>開けません: %1</translation>
     </message>
     <message>
-        <source>The track &quot;%1&quot; has no file on disk (save it first): the report reads the files.</source>
-        <translation>トラック「%1」にはディスク上のファイルがありません（先に保存してください）: レポートはファイルを読みます。</translation>
+        <source>%1 bytes: more than the %2 a file of this kind may have</source>
+        <translation>%1 バイト: この種のファイルの上限 %2 を超えています</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::train::ModelTraining</name>
+    <message>
+        <source>cannot create the folder</source>
+        <translation>フォルダーを作れません</translation>
     </message>
     <message>
-        <source>The annotation selection (%1) leaves no time to score.</source>
-        <translation>選択したアノテーション（%1）では評価できる時間が残りません。</translation>
+        <source>cannot open the training state: %1</source>
+        <translation>学習の状態を開けません: %1</translation>
+    </message>
+    <message>
+        <source>a training state of %1 bytes is too large</source>
+        <translation>%1 バイトの学習の状態は大きすぎます</translation>
+    </message>
+    <message>
+        <source>cannot create the folder for the training state</source>
+        <translation>学習の状態のフォルダーを作れません</translation>
+    </message>
+    <message>
+        <source>GRUNetPack H=%1</source>
+        <translation>GRUNetPack H=%1</translation>
+    </message>
+    <message>
+        <source>GRUNetPack (GRU 17 -&gt; %1, Linear -&gt; 52, ReLU) trained by aubs %2 on %3 recordings</source>
+        <translation>GRUNetPack（GRU 17 -&gt; %1、Linear -&gt; 52、ReLU）。aubs %2 で %3 収録から学習</translation>
+    </message>
+    <message>
+        <source>: the checkpoint has no such tensor</source>
+        <translation>: チェックポイントにそのテンソルがありません</translation>
+    </message>
+    <message>
+        <source>%1 must have shape (%2) for a GRUNetPack of hidden size %3 (17 inputs, 52 outputs)%4</source>
+        <translation>隠れ層のサイズ %3 の GRUNetPack（入力 17、出力 52）では %1 の形は (%2) でなければなりません%4</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::train::Split</name>
+    <message>
+        <source>%1 items: at most %2 can be split</source>
+        <translation>%1 項目: 分割できるのは最大 %2 項目です</translation>
+    </message>
+    <message>
+        <source>no fractions given</source>
+        <translation>割合が指定されていません</translation>
+    </message>
+    <message>
+        <source>the fractions sum to %1; they must sum to 1 (and not exceed it)</source>
+        <translation>割合の合計が %1 です。合計は 1 でなければなりません（1 を超えてもいけません）</translation>
+    </message>
+    <message>
+        <source>fraction %1 (%2) is not between 0 and 1</source>
+        <translation>割合 %1（%2）が 0 と 1 の間にありません</translation>
+    </message>
+    <message>
+        <source>expected three numbers separated by commas (e.g. 0.7,0.1,0.2), got &apos;%1&apos;</source>
+        <translation>カンマ区切りの 3 つの数（例: 0.7,0.1,0.2）が必要ですが、&apos;%1&apos; でした</translation>
+    </message>
+    <message>
+        <source>three fractions are needed (train, validation, test), got %1</source>
+        <translation>割合は 3 つ（学習、検証、テスト）必要ですが、%1 つでした</translation>
+    </message>
+    <message>
+        <source>randperm of %1 items: at most %2</source>
+        <translation>%1 項目の randperm: 最大 %2 項目です</translation>
+    </message>
+    <message>
+        <source>key %1 is given twice</source>
+        <translation>キー %1 が 2 回指定されています</translation>
+    </message>
+    <message>
+        <source>key %1 names no participant (expected &lt;participant&gt;!&lt;volume&gt;!&lt;script&gt;)</source>
+        <translation>キー %1 に参加者がありません（&lt;participant&gt;!&lt;volume&gt;!&lt;script&gt; が必要です）</translation>
+    </message>
+    <message>
+        <source>the %1 part is empty (%2 %3 split %4 / %5 / %6)</source>
+        <translation>%1 の部分が空です（%2 %3 を %4 / %5 / %6 に分割）</translation>
+    </message>
+    <message>
+        <source>participants</source>
+        <translation>参加者</translation>
+    </message>
+    <message>
+        <source>recordings</source>
+        <translation>収録</translation>
+    </message>
+    <message>
+        <source>expected an object {&quot;train&quot;: [keys], &quot;validation&quot;: [keys], &quot;test&quot;: [keys]}</source>
+        <translation>オブジェクト {&quot;train&quot;: [keys], &quot;validation&quot;: [keys], &quot;test&quot;: [keys]} が必要です</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be an array of recording keys</source>
+        <translation>&quot;%1&quot; は収録キーの配列でなければなりません</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot;[%2] is not a recording key (a non-empty string)</source>
+        <translation>&quot;%1&quot;[%2] は収録キー（空でない文字列）ではありません</translation>
+    </message>
+    <message>
+        <source>key %1 is given twice in &quot;%2&quot;</source>
+        <translation>キー %1 が &quot;%2&quot; に 2 回あります</translation>
+    </message>
+    <message>
+        <source>key %1 is in both &quot;%2&quot; and &quot;%3&quot;</source>
+        <translation>キー %1 が &quot;%2&quot; と &quot;%3&quot; の両方にあります</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is empty: training needs recordings in every part</source>
+        <translation>&quot;%1&quot; が空です: 学習にはすべての部分に収録が必要です</translation>
+    </message>
+    <message>
+        <source>no such file or folder</source>
+        <translation>ファイルもフォルダーもありません</translation>
+    </message>
+    <message>
+        <source>more than %1 recordings</source>
+        <translation>収録が %1 を超えています</translation>
+    </message>
+    <message>
+        <source>cannot open: %1</source>
+        <translation>開けません: %1</translation>
+    </message>
+    <message>
+        <source>a key list of %1 bytes is too large</source>
+        <translation>%1 バイトのキーの一覧は大きすぎます</translation>
+    </message>
+    <message>
+        <source>key %1 is given twice (first on line %2)</source>
+        <translation>キー %1 が 2 回指定されています（最初は %2 行目）</translation>
+    </message>
+    <message>
+        <source>no recording in this folder has a key &lt;participant&gt;!&lt;volume&gt;!&lt;script&gt;</source>
+        <translation>このフォルダーにはキー &lt;participant&gt;!&lt;volume&gt;!&lt;script&gt; を持つ収録がありません</translation>
+    </message>
+    <message>
+        <source>no key in this file (expected one per line)</source>
+        <translation>このファイルにキーがありません（1 行に 1 つ必要です）</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::train::SweepTable</name>
+    <message>
+        <source>no &quot;training&quot; record with test metrics: not a model aubs train wrote</source>
+        <translation>テストの指標を含む &quot;training&quot; の記録がありません: aubs train が書いたモデルではありません</translation>
+    </message>
+    <message>
+        <source>configuration</source>
+        <translation>構成</translation>
+    </message>
+    <message>
+        <source>network</source>
+        <translation>ネットワーク</translation>
+    </message>
+    <message>
+        <source>scheduler</source>
+        <translation>スケジューラー</translation>
+    </message>
+    <message>
+        <source>batch size</source>
+        <translation>バッチサイズ</translation>
+    </message>
+    <message>
+        <source>hidden size</source>
+        <translation>隠れ層のサイズ</translation>
+    </message>
+    <message>
+        <source>patience</source>
+        <translation>patience</translation>
+    </message>
+    <message>
+        <source>R2</source>
+        <translation>R2</translation>
+    </message>
+    <message>
+        <source>RMSE</source>
+        <translation>RMSE</translation>
+    </message>
+    <message>
+        <source>activation precision</source>
+        <translation>活性化の適合率</translation>
+    </message>
+    <message>
+        <source>recall</source>
+        <translation>再現率</translation>
+    </message>
+</context>
+<context>
+    <name>aubs::train::TrainingData</name>
+    <message>
+        <source>%1 frames, its input %2 has %3: the two files of a corrected pair have the same number of frames</source>
+        <translation>%1 フレームですが、その入力 %2 には %3 フレームあります: 補正済みペアの 2 つのファイルは同じフレーム数です</translation>
+    </message>
+    <message>
+        <source>%1 frames, fewer than the %2-frame moving average of the paper&apos;s preprocessing needs</source>
+        <translation>%1 フレーム: 論文の前処理の %2 フレーム移動平均に必要な数より少ないです</translation>
+    </message>
+    <message>
+        <source>not a folder of corrected pairs: expected au/ and ground_truth/ in it (as `aubs lag --export-aligned DIR` writes them)</source>
+        <translation>補正済みペアのフォルダーではありません: その中に au/ と ground_truth/ が必要です（`aubs lag --export-aligned DIR` が書くとおり）</translation>
+    </message>
+    <message>
+        <source>no ground_truth/%1.csv for this input: a recording is missing its ground truth</source>
+        <translation>この入力の ground_truth/%1.csv がありません: 収録の正解データが欠けています</translation>
+    </message>
+    <message>
+        <source>no au/%1.csv for this ground truth: a recording is missing its input</source>
+        <translation>この正解データの au/%1.csv がありません: 収録の入力が欠けています</translation>
+    </message>
+    <message>
+        <source>no corrected pair in au/ and ground_truth/</source>
+        <translation>au/ と ground_truth/ に補正済みペアがありません</translation>
+    </message>
+    <message>
+        <source>more than %1 recordings</source>
+        <translation>収録が %1 を超えています</translation>
+    </message>
+    <message>
+        <source>left out, no ARKit capture with its key: %1</source>
+        <translation>除外しました。同じキーの ARKit キャプチャがありません: %1</translation>
+    </message>
+    <message>
+        <source>left out, no OpenFace file with its key: %1</source>
+        <translation>除外しました。同じキーの OpenFace ファイルがありません: %1</translation>
+    </message>
+    <message>
+        <source>left out, a second file for a key already taken: %1</source>
+        <translation>除外しました。すでに使われたキーの 2 つ目のファイルです: %1</translation>
+    </message>
+    <message>
+        <source>no OpenFace file pairs with an ARKit capture of %1 by key</source>
+        <translation>キーで %1 の ARKit キャプチャと組になる OpenFace ファイルがありません</translation>
+    </message>
+    <message>
+        <source>left out as the paper&apos;s outlier (%1 OpenFace frames, %2 ARKit frames): %3</source>
+        <translation>論文の外れ値として除外しました（OpenFace %1 フレーム、ARKit %2 フレーム）: %3</translation>
+    </message>
+    <message>
+        <source>%1 invalid frames used as read (as the paper did): %2</source>
+        <translation>無効な %1 フレームを読んだまま使いました（論文と同じ）: %2</translation>
+    </message>
+    <message>
+        <source>every pair is an outlier: nothing to train on</source>
+        <translation>すべてのペアが外れ値です: 学習するものがありません</translation>
+    </message>
+    <message>
+        <source>key %1 is in two parts of the split</source>
+        <translation>キー %1 が分割の 2 つの部分にあります</translation>
+    </message>
+    <message>
+        <source>names %1 recordings the data lacks (%2): %3%4</source>
+        <translation>データにない %1 収録を指定しています（%2）: %3%4</translation>
+    </message>
+    <message>
+        <source>column %1 appears twice</source>
+        <translation>列 %1 が 2 回あります</translation>
+    </message>
+    <message>
+        <source>%1 has no value at frame %2: training needs every value</source>
+        <translation>%1 にはフレーム %2 の値がありません: 学習にはすべての値が必要です</translation>
+    </message>
+    <message>
+        <source>the ground truth lacks %1 of the 52 blend shapes: %2</source>
+        <translation>正解データに 52 のブレンドシェイプのうち %1 個がありません: %2</translation>
+    </message>
+    <message>
+        <source>column %1 is not one of the 17 AU intensities the model takes (the input of a corrected pair holds AU01_r ... AU45_r only)</source>
+        <translation>列 %1 はモデルが受け取る 17 の AU 強度のどれでもありません（補正済みペアの入力は AU01_r ... AU45_r だけです）</translation>
+    </message>
+    <message>
+        <source>channels beyond the 52 blend shapes (%1): every pair must have the same channels, as the export writes them</source>
+        <translation>52 のブレンドシェイプ以外のチャンネルがあります（%1）: エクスポートが書くとおり、すべてのペアのチャンネルは同じでなければなりません</translation>
+    </message>
+    <message>
+        <source>the input lacks %1 of the 17 AU intensities: %2</source>
+        <translation>入力に 17 の AU 強度のうち %1 個がありません: %2</translation>
+    </message>
+    <message>
+        <source>%1 fields, the header has %2</source>
+        <translation>%1 フィールドですが、ヘッダーには %2 フィールドあります</translation>
+    </message>
+    <message>
+        <source>%1 is %2, not a number: training needs every value (the export writes none missing)</source>
+        <translation>%1 は %2 で数ではありません: 学習にはすべての値が必要です（エクスポートは欠損を書きません）</translation>
+    </message>
+    <message>
+        <source>empty</source>
+        <translation>空です</translation>
     </message>
 </context>
 </TS>

@@ -9,7 +9,10 @@ namespace aubs {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs::VideoOutput", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::VideoOutput)
+};
 
 }  // namespace
 
@@ -29,7 +32,7 @@ void VideoOutput::write(const cv::Mat &frame)
             }
         }
         if (!m_writer.isOpened())
-            throw FileError(m_path, tr("no video encoder (avc1, mp4v, MJPG) could open the file for writing"));
+            throw FileError(m_path, Text::tr("no video encoder (avc1, mp4v, MJPG) could open the file for writing"));
     }
     m_writer.write(frame);
     ++m_frames;
@@ -50,7 +53,7 @@ void VideoOutput::finish()
             ++found;
     }
     if (found < m_frames)
-        throw FileError(m_path, tr("cannot write: the finished video holds %1 of the %2 frames written "
+        throw FileError(m_path, Text::tr("cannot write: the finished video holds %1 of the %2 frames written "
                                    "(the disk may be full)").arg(found).arg(m_frames));
     m_output.commit();
 }

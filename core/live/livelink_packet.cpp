@@ -12,7 +12,10 @@ namespace aubs::live {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs::live", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::live)
+};
 
 // Sequential big-endian reads that stop at the end instead of reading past it.
 class Reader {
@@ -57,13 +60,13 @@ ParseResult refuse(PacketError e, QString reason) { return ParseResult{std::null
 bool readString(Reader &r, const char *what, QString &out, ParseResult &fail)
 {
     if (!r.has(4)) {
-        fail = refuse(PacketError::Truncated, tr("datagram ends at byte %1 inside the length of the %2").arg(r.offset()).arg(QLatin1String(what)));
+        fail = refuse(PacketError::Truncated, Text::tr("datagram ends at byte %1 inside the length of the %2").arg(r.offset()).arg(QLatin1String(what)));
         return false;
     }
     const qsizetype at = r.offset();
     const quint32 length = r.u32();
     if (length > quint32(r.left())) {
-        fail = refuse(PacketError::Length, tr("%1 length %2 at byte %3 is past the end of the datagram (%4 bytes left)")
+        fail = refuse(PacketError::Length, Text::tr("%1 length %2 at byte %3 is past the end of the datagram (%4 bytes left)")
                                                .arg(QLatin1String(what))
                                                .arg(length)
                                                .arg(at)
@@ -73,7 +76,7 @@ bool readString(Reader &r, const char *what, QString &out, ParseResult &fail)
     QStringDecoder utf8(QStringDecoder::Utf8, QStringDecoder::Flag::Stateless);
     out = utf8(QByteArrayView(r.take(qsizetype(length)), qsizetype(length)));
     if (utf8.hasError()) {
-        fail = refuse(PacketError::Text, tr("%1 at byte %2 is not UTF-8").arg(QLatin1String(what)).arg(at + 4));
+        fail = refuse(PacketError::Text, Text::tr("%1 at byte %2 is not UTF-8").arg(QLatin1String(what)).arg(at + 4));
         return false;
     }
     return true;
@@ -114,11 +117,11 @@ QString packetErrorName(PacketError e)
 ParseResult parsePacket(const char *data, qsizetype size)
 {
     if (size <= 0)
-        return refuse(PacketError::Empty, tr("empty datagram"));
+        return refuse(PacketError::Empty, Text::tr("empty datagram"));
     Reader r(data, size);
     const quint8 version = r.u8();
     if (version != kPacketVersion)
-        return refuse(PacketError::Version, tr("packet version %1, expected %2 (Live Link Face in ARKit mode; MetaHuman "
+        return refuse(PacketError::Version, Text::tr("packet version %1, expected %2 (Live Link Face in ARKit mode; MetaHuman "
                                                "Animator streams and other versions are not read)")
                                                 .arg(version)
                                                 .arg(kPacketVersion));
@@ -127,30 +130,30 @@ ParseResult parsePacket(const char *data, qsizetype size)
     if (!readString(r, "device id", p.deviceId, fail) || !readString(r, "subject name", p.subject, fail))
         return fail;
     if (!r.has(kFrameTimeBytes))
-        return refuse(PacketError::Truncated, tr("datagram ends at byte %1 inside the frame time (%2 bytes)").arg(size).arg(kFrameTimeBytes));
+        return refuse(PacketError::Truncated, Text::tr("datagram ends at byte %1 inside the frame time (%2 bytes)").arg(size).arg(kFrameTimeBytes));
     p.time.frame = qint32(r.u32());
     p.time.subframe = r.f32();
     p.time.rateNumerator = qint32(r.u32());
     p.time.rateDenominator = qint32(r.u32());
     if (p.time.rateNumerator <= 0 || p.time.rateDenominator <= 0)
-        return refuse(PacketError::Rate, tr("frame rate %1/%2 is not a positive rate").arg(p.time.rateNumerator).arg(p.time.rateDenominator));
+        return refuse(PacketError::Rate, Text::tr("frame rate %1/%2 is not a positive rate").arg(p.time.rateNumerator).arg(p.time.rateDenominator));
     if (r.left() == 0)
         return ParseResult{std::move(p), PacketError::None, {}};  // header-only
     const quint8 count = r.u8();
     if (count != kValueCount)
-        return refuse(PacketError::Count, tr("blend-shape count %1 at byte %2, expected %3").arg(count).arg(r.offset() - 1).arg(kValueCount));
+        return refuse(PacketError::Count, Text::tr("blend-shape count %1 at byte %2, expected %3").arg(count).arg(r.offset() - 1).arg(kValueCount));
     if (!r.has(4 * kValueCount))
-        return refuse(PacketError::Truncated, tr("datagram of %1 bytes ends inside the %2 values (needs %3)")
+        return refuse(PacketError::Truncated, Text::tr("datagram of %1 bytes ends inside the %2 values (needs %3)")
                                                   .arg(size)
                                                   .arg(kValueCount)
                                                   .arg(r.offset() + 4 * kValueCount));
     for (int i = 0; i < kValueCount; ++i) {
         p.values[size_t(i)] = r.f32();
         if (!std::isfinite(p.values[size_t(i)]))
-            return refuse(PacketError::Value, tr("value %1 (%2) is not a finite number").arg(i).arg(packetChannelOrder()[i]));
+            return refuse(PacketError::Value, Text::tr("value %1 (%2) is not a finite number").arg(i).arg(packetChannelOrder()[i]));
     }
     if (r.left() != 0)
-        return refuse(PacketError::Trailing, tr("%1 bytes after the values (a packet ends at byte %2)").arg(r.left()).arg(r.offset()));
+        return refuse(PacketError::Trailing, Text::tr("%1 bytes after the values (a packet ends at byte %2)").arg(r.left()).arg(r.offset()));
     p.hasValues = true;
     return ParseResult{std::move(p), PacketError::None, {}};
 }

@@ -13,7 +13,10 @@
 namespace aubs::live {
 
 namespace {
-QString tr(const char *text) { return QCoreApplication::translate("aubs::live", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::live)
+};
 }  // namespace
 
 bool looksLikeRawCapture(const QByteArray &head)
@@ -25,16 +28,16 @@ bool looksLikeRawCapture(const QByteArray &head)
 RawCapture splitRawCapture(const QByteArray &bytes, const QString &path)
 {
     if (bytes.isEmpty())
-        throw FileError(path, tr("empty capture: no packet"));
+        throw FileError(path, Text::tr("empty capture: no packet"));
     RawCapture capture;
     QStringList keys;  // device id + name, the receiver's subject key
     for (qsizetype at = 0; at < bytes.size();) {
         const qsizetype n = packetLengthAt(bytes.constData() + at, bytes.size() - at);
         const ParseResult r = parsePacket(bytes.constData() + at, n > 0 ? n : bytes.size() - at);
         if (n == 0 || !r.packet)
-            throw FileError(path, tr("byte %1: not a Live Link Face packet (%2)")
+            throw FileError(path, Text::tr("byte %1: not a Live Link Face packet (%2)")
                                       .arg(at)
-                                      .arg(r.reason.isEmpty() ? tr("no packet ends where the next could start") : r.reason));
+                                      .arg(r.reason.isEmpty() ? Text::tr("no packet ends where the next could start") : r.reason));
         const QString key = r.packet->deviceId + QLatin1Char('\n') + r.packet->subject;
         qsizetype subject = keys.indexOf(key);
         if (subject < 0) {
@@ -71,7 +74,7 @@ Track parseRawCapture(const QByteArray &bytes, const QString &path, const ReadOp
     const RawCapture capture = splitRawCapture(bytes, path);
     const auto first = std::find_if(capture.packets.begin(), capture.packets.end(), [](const CapturedPacket &p) { return p.hasValues; });
     if (first == capture.packets.end())
-        throw FileError(path, tr("%1 packets, all header-only: no sample in the capture").arg(capture.packets.size()));
+        throw FileError(path, Text::tr("%1 packets, all header-only: no sample in the capture").arg(capture.packets.size()));
     const int subject = first->subject;
 
     // The chosen subject's full packets, in phone time order, one per frame.
@@ -110,15 +113,15 @@ Track parseRawCapture(const QByteArray &bytes, const QString &path, const ReadOp
                 out[o] = packet.values[size_t(i)];
     }
     const double rate = options.rateOverrideHz > 0 ? options.rateOverrideHz : mine.front()->time.rate();
-    builder.notes << tr("raw Live Link Face capture: %1 packets (%2 header-only) from %3 subject(s)")
+    builder.notes << Text::tr("raw Live Link Face capture: %1 packets (%2 header-only) from %3 subject(s)")
                          .arg(capture.packets.size())
                          .arg(std::count_if(capture.packets.begin(), capture.packets.end(), [](const CapturedPacket &p) { return !p.hasValues; }))
                          .arg(capture.subjects.size());
-    builder.notes << tr("subject %1 read; times from the phone's frame times at %2 fps").arg(capture.subjects[subject]).arg(mine.front()->time.rate());
+    builder.notes << Text::tr("subject %1 read; times from the phone's frame times at %2 fps").arg(capture.subjects[subject]).arg(mine.front()->time.rate());
     for (qsizetype i = 0; i < capture.subjects.size(); ++i)
         if (i != subject)
-            builder.notes << tr("subject %1 not read (one track per file: the first subject with values)").arg(capture.subjects[i]);
-    builder.notes << tr("frames: %1 lost, %2 repeated (dropped), %3 out of order (put in place), %4 restarts")
+            builder.notes << Text::tr("subject %1 not read (one track per file: the first subject with values)").arg(capture.subjects[i]);
+    builder.notes << Text::tr("frames: %1 lost, %2 repeated (dropped), %3 out of order (put in place), %4 restarts")
                          .arg(sequence.lost())
                          .arg(repeats)
                          .arg(sequence.reordered())

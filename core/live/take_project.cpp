@@ -11,21 +11,24 @@ namespace aubs::live {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs::live", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::live)
+};
 
 // The host clock (ns) in a given field of the first data line of a CSV, skipping header lines.
 qint64 firstStamp(const QString &path, int headerLines, int field)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
-        throw FileError(path, tr("cannot open: %1").arg(f.errorString()));
+        throw FileError(path, Text::tr("cannot open: %1").arg(f.errorString()));
     for (int i = 0; i < headerLines; ++i)
         f.readLine(4096);
     const QList<QByteArray> fields = f.readLine(4096).trimmed().split(',');
     bool ok = false;
     const qint64 ns = fields.size() > field ? fields[field].toLongLong(&ok) : 0;
     if (!ok)
-        throw FileError(path, tr("no host clock time in its first line"), headerLines + 1, field + 1);
+        throw FileError(path, Text::tr("no host clock time in its first line"), headerLines + 1, field + 1);
     return ns;
 }
 
@@ -34,7 +37,7 @@ qint64 firstStamp(const QString &path, int headerLines, int field)
 Project takeProject(const QStringList &subjectDirs, const QString &video, const QString &videoStamps)
 {
     if (subjectDirs.isEmpty())
-        throw FileError(QString(), tr("a take without any phone's rows has no project"));
+        throw FileError(QString(), Text::tr("a take without any phone's rows has no project"));
     Project p;
     for (const QString &dir : subjectDirs) {
         RecordingTrack t = readRecordingTrack(takeCsvPath(dir));
@@ -44,7 +47,7 @@ Project takeProject(const QStringList &subjectDirs, const QString &video, const 
     }
     if (!video.isEmpty()) {
         RecordingTrack v = readRecordingTrack(video);
-        v.name = tr("camera");
+        v.name = Text::tr("camera");
         const qint64 rows0 = firstStamp(QDir(subjectDirs.first()).filePath(QStringLiteral("frame_log.csv")), 0, 2);
         v.offsetSeconds = double(firstStamp(videoStamps, 1, 1) - rows0) / 1e9;
         p.recording.tracks.push_back(std::move(v));

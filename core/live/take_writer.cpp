@@ -19,7 +19,10 @@ namespace aubs::live {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs::live", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::live)
+};
 
 const QString kTakeJson = QStringLiteral("take.json");
 const QString kFrameLog = QStringLiteral("frame_log.csv");
@@ -52,24 +55,24 @@ void openForAppend(QFile &f, const QString &path)
 {
     f.setFileName(path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Append | QIODevice::Unbuffered))
-        throw FileError(path, tr("cannot write: %1").arg(f.errorString()));
+        throw FileError(path, Text::tr("cannot write: %1").arg(f.errorString()));
 }
 
 void writeThrough(QFile &f, const QByteArray &bytes)
 {
     if (f.write(bytes) != bytes.size())
-        throw FileError(f.fileName(), tr("cannot write: %1").arg(f.errorString()));
+        throw FileError(f.fileName(), Text::tr("cannot write: %1").arg(f.errorString()));
 }
 
 QJsonObject readTakeJson(const QString &dir)
 {
     const QString path = QDir(dir).filePath(kTakeJson);
     if (!QFileInfo::exists(path))
-        throw FileError(path, tr("no take.json: not a take folder"));
+        throw FileError(path, Text::tr("no take.json: not a take folder"));
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(readFileBytes(path, qint64(1) << 20), &err);
     if (!doc.isObject())
-        throw FileError(path, tr("not a JSON object: %1").arg(err.errorString()));
+        throw FileError(path, Text::tr("not a JSON object: %1").arg(err.errorString()));
     return doc.object();
 }
 
@@ -79,10 +82,10 @@ QList<QByteArray> completeLines(const QString &path, QStringList &notes)
     QByteArray bytes = readFileBytes(path, qint64(4) << 30);
     const qsizetype end = bytes.lastIndexOf('\n') + 1;
     if (end < bytes.size()) {
-        notes << tr("%1: a partial last line of %2 bytes cut").arg(QFileInfo(path).fileName()).arg(bytes.size() - end);
+        notes << Text::tr("%1: a partial last line of %2 bytes cut").arg(QFileInfo(path).fileName()).arg(bytes.size() - end);
         QFile f(path);
         if (!f.resize(end))
-            throw FileError(path, tr("cannot cut the partial last line: %1").arg(f.errorString()));
+            throw FileError(path, Text::tr("cannot cut the partial last line: %1").arg(f.errorString()));
         bytes.truncate(end);
     }
     QList<QByteArray> lines = bytes.split('\n');
@@ -96,9 +99,9 @@ TakeWriter::TakeWriter(const QString &dir, TakeInfo info) : m_dir(dir), m_info(s
 {
     QDir d(dir);
     if (d.exists() && !d.isEmpty())
-        throw FileError(dir, tr("the take folder exists and is not empty: a take is never written over another"));
+        throw FileError(dir, Text::tr("the take folder exists and is not empty: a take is never written over another"));
     if (!QDir().mkpath(dir))
-        throw FileError(dir, tr("cannot create the take folder"));
+        throw FileError(dir, Text::tr("cannot create the take folder"));
     openForAppend(m_csv, csvPath());
     openForAppend(m_log, d.filePath(kFrameLog));
     writeThrough(m_csv, liveLinkFaceHeader());
@@ -205,7 +208,7 @@ QStringList recoverTake(const QString &dir)
     QJsonObject o = readTakeJson(dir);
     const QString csvName = o.value(QStringLiteral("csv")).toString();
     if (csvName.isEmpty() || csvName.contains(QLatin1Char('/')))
-        throw FileError(QDir(dir).filePath(kTakeJson), tr("no 'csv' naming the take's CSV: not a take recorded by aubs"));
+        throw FileError(QDir(dir).filePath(kTakeJson), Text::tr("no 'csv' naming the take's CSV: not a take recorded by aubs"));
     const QString csvPath = QDir(dir).filePath(csvName), logPath = QDir(dir).filePath(kFrameLog);
     QStringList notes;
     QList<QByteArray> rows = completeLines(csvPath, notes);
@@ -217,10 +220,10 @@ QStringList recoverTake(const QString &dir)
         for (qsizetype i = 0; i < dataRows; ++i)
             kept += log[i] + '\n';
         writeFileAtomically(logPath, kept);
-        notes << tr("frame_log.csv: %1 line(s) without their row dropped").arg(log.size() - dataRows);
+        notes << Text::tr("frame_log.csv: %1 line(s) without their row dropped").arg(log.size() - dataRows);
         log = log.mid(0, dataRows);
     } else if (log.size() < dataRows) {
-        throw FileError(logPath, tr("%1 lines for %2 rows: the frame log was not written by aubs").arg(log.size()).arg(dataRows));
+        throw FileError(logPath, Text::tr("%1 lines for %2 rows: the frame log was not written by aubs").arg(log.size()).arg(dataRows));
     }
     if (!log.isEmpty()) {
         const QList<QByteArray> last = log.last().split(',');
@@ -232,7 +235,7 @@ QStringList recoverTake(const QString &dir)
     o.remove(QStringLiteral("aubsRecording"));
     o.insert(QStringLiteral("frames"), double(dataRows));
     writeFileAtomically(QDir(dir).filePath(kTakeJson), QJsonDocument(o).toJson());
-    notes << tr("take recovered: %1 rows").arg(dataRows);
+    notes << Text::tr("take recovered: %1 rows").arg(dataRows);
     return notes;
 }
 
@@ -243,9 +246,9 @@ QStringList recoverUnfinishedTakes(const QString &root)
         if (!takeInProgress(dir))
             return;
         try {
-            report << tr("%1: %2").arg(QDir::toNativeSeparators(dir), recoverTake(dir).join(QLatin1String("; ")));
+            report << Text::tr("%1: %2").arg(QDir::toNativeSeparators(dir), recoverTake(dir).join(QLatin1String("; ")));
         } catch (const FileError &e) {
-            report << tr("%1: not recovered: %2").arg(QDir::toNativeSeparators(dir), e.toString());
+            report << Text::tr("%1: not recovered: %2").arg(QDir::toNativeSeparators(dir), e.toString());
         }
     };
     const QDir r(root);

@@ -22,10 +22,8 @@ namespace aubs::train {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::train::ModelTraining", text);
-}
+// Messages name their context in full: lupdate takes a function returning infer::... for a member
+// of a class `infer` and would misfile a Text::tr inside it.
 
 constexpr double kInitStddev = 0.01;  // the paper's N(0, 0.01)
 constexpr qint64 kMaxStateBytes = 1LL << 30;
@@ -63,10 +61,10 @@ infer::GruWeights initialFrom(const TrainingRequest &r)
             QStringList want;
             for (qint64 s : shape)
                 want << QString::number(s);
-            throw FileError(r.initPath, tr("%1 must have shape (%2) for a GRUNetPack of hidden size %3 (17 inputs, 52 "
+            throw FileError(r.initPath, QCoreApplication::translate("aubs::train::ModelTraining", "%1 must have shape (%2) for a GRUNetPack of hidden size %3 (17 inputs, 52 "
                                            "outputs)%4").arg(QLatin1String(key), want.join(QStringLiteral(", ")))
                                           .arg(r.options.hidden)
-                                          .arg(t ? QString() : tr(": the checkpoint has no such tensor")));
+                                          .arg(t ? QString() : QCoreApplication::translate("aubs::train::ModelTraining", ": the checkpoint has no such tensor")));
         }
         return *t;
     };
@@ -108,7 +106,7 @@ void evaluateTest(const infer::GruWeights &w, const SplitPart &test, const QStri
     out.testResult.predictionSets = {set};
     out.testResult.settings = metrics::settingsJson({}, {});
     if (!QDir().mkpath(predictionsDir))
-        throw FileError(predictionsDir, tr("cannot create the folder"));
+        throw FileError(predictionsDir, QCoreApplication::translate("aubs::train::ModelTraining", "cannot create the folder"));
     for (size_t i = 0; i < predictions.size(); ++i) {
         const QString key = test.keys[qsizetype(i)];
         const QString predPath = QDir(predictionsDir).filePath(QStringLiteral("_pred_") + key + QStringLiteral(".csv"));
@@ -232,9 +230,9 @@ TrainingOutcome trainModel(const TrainingRequest &r, const TrainingCallbacks &cb
     if (!r.resumeDir.isEmpty()) {
         QFile f(statePath);
         if (!f.open(QIODevice::ReadOnly))
-            throw FileError(statePath, tr("cannot open the training state: %1").arg(f.errorString()));
+            throw FileError(statePath, QCoreApplication::translate("aubs::train::ModelTraining", "cannot open the training state: %1").arg(f.errorString()));
         if (f.size() > kMaxStateBytes)
-            throw FileError(statePath, tr("a training state of %1 bytes is too large").arg(f.size()));
+            throw FileError(statePath, QCoreApplication::translate("aubs::train::ModelTraining", "a training state of %1 bytes is too large").arg(f.size()));
         try {
             run.emplace(TrainingRun::restore(f.readAll(), parts.train.sequences, parts.validation.sequences));
         } catch (const std::invalid_argument &e) {
@@ -247,7 +245,7 @@ TrainingOutcome trainModel(const TrainingRequest &r, const TrainingCallbacks &cb
             throw FileError(r.initPath.isEmpty() ? r.outPath : r.initPath, QString::fromUtf8(e.what()));
         }
         if (!QDir().mkpath(out.stateDir))
-            throw FileError(out.stateDir, tr("cannot create the folder for the training state"));
+            throw FileError(out.stateDir, QCoreApplication::translate("aubs::train::ModelTraining", "cannot create the folder for the training state"));
         writeFileAtomically(splitPath, QJsonDocument(splitToJson(split)).toJson(QJsonDocument::Compact));
     }
     for (const EpochRecord &e : run->history())
@@ -266,8 +264,8 @@ TrainingOutcome trainModel(const TrainingRequest &r, const TrainingCallbacks &cb
     }
 
     const TrainingOptions &o = run->options();
-    model.name = r.name.isEmpty() ? tr("GRUNetPack H=%1").arg(o.hidden) : r.name;
-    model.description = tr("GRUNetPack (GRU 17 -> %1, Linear -> 52, ReLU) trained by aubs %2 on %3 recordings")
+    model.name = r.name.isEmpty() ? QCoreApplication::translate("aubs::train::ModelTraining", "GRUNetPack H=%1").arg(o.hidden) : r.name;
+    model.description = QCoreApplication::translate("aubs::train::ModelTraining", "GRUNetPack (GRU 17 -> %1, Linear -> 52, ReLU) trained by aubs %2 on %3 recordings")
                             .arg(o.hidden).arg(QStringLiteral(AUBS_VERSION)).arg(parts.train.keys.size());
     model.weightsFile = QFileInfo(r.outPath).fileName();
     TrainingProvenance &t = model.training;

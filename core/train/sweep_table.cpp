@@ -11,17 +11,17 @@ namespace aubs::train {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::train::SweepTable", text);
-}
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::train::SweepTable)
+};
 
 QJsonObject readManifest(const QString &path)
 {
     const QJsonDocument doc = readJsonFile(path, 16 << 20);
     const QJsonObject training = doc.object().value(QLatin1String("training")).toObject();
     if (training.value(QLatin1String("test_metrics")).toObject().isEmpty())
-        throw FileError(path, tr("no \"training\" record with test metrics: not a model aubs train wrote"));
+        throw FileError(path, Text::tr("no \"training\" record with test metrics: not a model aubs train wrote"));
     QJsonObject row = training.value(QLatin1String("hyperparameters")).toObject();
     row.insert(QStringLiteral("network"), doc.object().value(QLatin1String("architecture")).toString());
     row.insert(QStringLiteral("name"), doc.object().value(QLatin1String("name")).toString());
@@ -33,8 +33,8 @@ QJsonObject readManifest(const QString &path)
 
 QString sweepTableText(const QStringList &manifests)
 {
-    const QStringList header{tr("configuration"), tr("network"), tr("scheduler"), tr("batch size"), tr("hidden size"),
-                             tr("patience"), tr("R2"), tr("RMSE"), tr("activation precision"), tr("recall")};
+    const QStringList header{Text::tr("configuration"), Text::tr("network"), Text::tr("scheduler"), Text::tr("batch size"), Text::tr("hidden size"),
+                             Text::tr("patience"), Text::tr("R2"), Text::tr("RMSE"), Text::tr("activation precision"), Text::tr("recall")};
     QList<QStringList> rows{header};
     for (const QString &path : manifests) {
         const QJsonObject r = readManifest(path);

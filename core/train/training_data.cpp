@@ -23,10 +23,8 @@ namespace aubs::train {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("aubs::train::TrainingData", text);
-}
+// Messages name their context in full: lupdate takes a function returning infer::... for a member
+// of a class `infer` and would misfile a Text::tr inside it.
 
 // The window the export's moving average used (ModelInfo::movingAverageWindow, the paper's 6):
 // a corrected pair cannot be shorter.
@@ -44,10 +42,10 @@ infer::FrameMatrix readAuFile(const QString &path)
         const auto au = names::actionUnit(header[f]);
         const int r = au ? int(aus.indexOf(*au)) : -1;
         if (r < 0)
-            throw FileError(path, tr("column %1 is not one of the 17 AU intensities the model takes (the input of a "
+            throw FileError(path, QCoreApplication::translate("aubs::train::TrainingData", "column %1 is not one of the 17 AU intensities the model takes (the input of a "
                                      "corrected pair holds AU01_r ... AU45_r only)").arg(header[f]), csv.lineNumber(), f + 1);
         if (seen.contains(*au))
-            throw FileError(path, tr("column %1 appears twice").arg(header[f]), csv.lineNumber(), f + 1);
+            throw FileError(path, QCoreApplication::translate("aubs::train::TrainingData", "column %1 appears twice").arg(header[f]), csv.lineNumber(), f + 1);
         seen << *au;
         row[size_t(f)] = r;
     }
@@ -56,7 +54,7 @@ infer::FrameMatrix readAuFile(const QString &path)
         for (const QString &a : aus)
             if (!seen.contains(a))
                 missing << a;
-        throw FileError(path, tr("the input lacks %1 of the 17 AU intensities: %2").arg(missing.size()).arg(missing.join(QStringLiteral(", "))),
+        throw FileError(path, QCoreApplication::translate("aubs::train::TrainingData", "the input lacks %1 of the 17 AU intensities: %2").arg(missing.size()).arg(missing.join(QStringLiteral(", "))),
                         csv.lineNumber());
     }
     infer::FrameMatrix m(aus.size(), Eigen::Index(std::max<qint64>(csv.countLines(), 1)));
@@ -64,12 +62,12 @@ infer::FrameMatrix readAuFile(const QString &path)
     Eigen::Index frames = 0;
     while (csv.readRow(fields)) {
         if (fields.size() != row.size())
-            throw FileError(path, tr("%1 fields, the header has %2").arg(fields.size()).arg(row.size()), csv.lineNumber());
+            throw FileError(path, QCoreApplication::translate("aubs::train::TrainingData", "%1 fields, the header has %2").arg(fields.size()).arg(row.size()), csv.lineNumber());
         for (size_t f = 0; f < fields.size(); ++f) {
             float v;
             if (parseCell(fields[f], v) != CellStatus::Number)
-                throw FileError(path, tr("%1 is %2, not a number: training needs every value (the export writes none "
-                                         "missing)").arg(header[qsizetype(f)], fieldText(fields[f]).isEmpty() ? tr("empty") : fieldText(fields[f])),
+                throw FileError(path, QCoreApplication::translate("aubs::train::TrainingData", "%1 is %2, not a number: training needs every value (the export writes none "
+                                         "missing)").arg(header[qsizetype(f)], fieldText(fields[f]).isEmpty() ? QCoreApplication::translate("aubs::train::TrainingData", "empty") : fieldText(fields[f])),
                                 csv.lineNumber(), qint64(f) + 1);
             m(row[f], frames) = v;
         }
@@ -87,7 +85,7 @@ infer::FrameMatrix framesOf(const Track &t, const QStringList &channels, const Q
         const float *v = t.channelData(t.channelIndex(channels[r]));
         for (int i = 0; i < t.sampleCount(); ++i) {
             if (std::isnan(v[i]))
-                throw FileError(path, tr("%1 has no value at frame %2: training needs every value").arg(channels[r]).arg(i + 1));
+                throw FileError(path, QCoreApplication::translate("aubs::train::TrainingData", "%1 has no value at frame %2: training needs every value").arg(channels[r]).arg(i + 1));
             m(r, i) = v[i];
         }
     }
@@ -107,9 +105,9 @@ infer::FrameMatrix readGroundTruth(const QString &path)
         if (!shapes.contains(c))
             extra << c;
     if (!missing.isEmpty())
-        throw FileError(path, tr("the ground truth lacks %1 of the 52 blend shapes: %2").arg(missing.size()).arg(missing.join(QStringLiteral(", "))));
+        throw FileError(path, QCoreApplication::translate("aubs::train::TrainingData", "the ground truth lacks %1 of the 52 blend shapes: %2").arg(missing.size()).arg(missing.join(QStringLiteral(", "))));
     if (!extra.isEmpty())
-        throw FileError(path, tr("channels beyond the 52 blend shapes (%1): every pair must have the same channels, "
+        throw FileError(path, QCoreApplication::translate("aubs::train::TrainingData", "channels beyond the 52 blend shapes (%1): every pair must have the same channels, "
                                  "as the export writes them").arg(extra.join(QStringLiteral(", "))));
     return framesOf(t, shapes, path);
 }
@@ -166,10 +164,10 @@ void readAll(qsizetype count, const DataOptions &options, const std::function<vo
 void checkLength(const TrainingPair &p)
 {
     if (p.input.cols() != p.target.cols())
-        throw FileError(p.targetPath, tr("%1 frames, its input %2 has %3: the two files of a corrected pair have the same "
+        throw FileError(p.targetPath, QCoreApplication::translate("aubs::train::TrainingData", "%1 frames, its input %2 has %3: the two files of a corrected pair have the same "
                                          "number of frames").arg(p.target.cols()).arg(p.inputPath).arg(p.input.cols()));
     if (p.input.cols() < kSmoothingWindow)
-        throw FileError(p.inputPath, tr("%1 frames, fewer than the %2-frame moving average of the paper's preprocessing needs")
+        throw FileError(p.inputPath, QCoreApplication::translate("aubs::train::TrainingData", "%1 frames, fewer than the %2-frame moving average of the paper's preprocessing needs")
                                          .arg(p.input.cols()).arg(kSmoothingWindow));
 }
 
@@ -201,21 +199,21 @@ TrainingData readPairsFolder(const QString &dir, const DataOptions &options)
 {
     const QString auDir = QDir(dir).filePath(QStringLiteral("au")), gtDir = QDir(dir).filePath(QStringLiteral("ground_truth"));
     if (!QFileInfo(auDir).isDir() || !QFileInfo(gtDir).isDir())
-        throw FileError(dir, tr("not a folder of corrected pairs: expected au/ and ground_truth/ in it (as `aubs lag "
+        throw FileError(dir, QCoreApplication::translate("aubs::train::TrainingData", "not a folder of corrected pairs: expected au/ and ground_truth/ in it (as `aubs lag "
                                 "--export-aligned DIR` writes them)"));
     const QHash<QString, QString> au = csvByKey(auDir), gt = csvByKey(gtDir);
     QStringList keys = au.keys();
     keys.sort();
     for (const QString &k : keys)
         if (!gt.contains(k))
-            throw FileError(au.value(k), tr("no ground_truth/%1.csv for this input: a recording is missing its ground truth").arg(k));
+            throw FileError(au.value(k), QCoreApplication::translate("aubs::train::TrainingData", "no ground_truth/%1.csv for this input: a recording is missing its ground truth").arg(k));
     for (auto it = gt.begin(); it != gt.end(); ++it)
         if (!au.contains(it.key()))
-            throw FileError(it.value(), tr("no au/%1.csv for this ground truth: a recording is missing its input").arg(it.key()));
+            throw FileError(it.value(), QCoreApplication::translate("aubs::train::TrainingData", "no au/%1.csv for this ground truth: a recording is missing its input").arg(it.key()));
     if (keys.isEmpty())
-        throw FileError(dir, tr("no corrected pair in au/ and ground_truth/"));
+        throw FileError(dir, QCoreApplication::translate("aubs::train::TrainingData", "no corrected pair in au/ and ground_truth/"));
     if (keys.size() > kMaxSplitKeys)
-        throw FileError(dir, tr("more than %1 recordings").arg(kMaxSplitKeys));
+        throw FileError(dir, QCoreApplication::translate("aubs::train::TrainingData", "more than %1 recordings").arg(kMaxSplitKeys));
 
     TrainingData data;
     data.sources << QFileInfo(dir).absoluteFilePath();
@@ -238,15 +236,15 @@ TrainingData readOpenFaceArkit(const QString &openFaceDir, const QString &arkitD
     TrainingData data;
     data.sources << QFileInfo(openFaceDir).absoluteFilePath() << QFileInfo(arkitDir).absoluteFilePath();
     for (const QString &p : pairing.unpairedOpenFace)
-        data.notes << tr("left out, no ARKit capture with its key: %1").arg(p);
+        data.notes << QCoreApplication::translate("aubs::train::TrainingData", "left out, no ARKit capture with its key: %1").arg(p);
     for (const QString &p : pairing.unpairedArkit)
-        data.notes << tr("left out, no OpenFace file with its key: %1").arg(p);
+        data.notes << QCoreApplication::translate("aubs::train::TrainingData", "left out, no OpenFace file with its key: %1").arg(p);
     for (const QString &p : pairing.duplicates)
-        data.notes << tr("left out, a second file for a key already taken: %1").arg(p);
+        data.notes << QCoreApplication::translate("aubs::train::TrainingData", "left out, a second file for a key already taken: %1").arg(p);
     if (pairing.pairs.empty())
-        throw FileError(openFaceDir, tr("no OpenFace file pairs with an ARKit capture of %1 by key").arg(arkitDir));
+        throw FileError(openFaceDir, QCoreApplication::translate("aubs::train::TrainingData", "no OpenFace file pairs with an ARKit capture of %1 by key").arg(arkitDir));
     if (pairing.pairs.size() > size_t(kMaxSplitKeys))
-        throw FileError(openFaceDir, tr("more than %1 recordings").arg(kMaxSplitKeys));
+        throw FileError(openFaceDir, QCoreApplication::translate("aubs::train::TrainingData", "more than %1 recordings").arg(kMaxSplitKeys));
 
     std::vector<std::optional<TrainingPair>> read(pairing.pairs.size());
     std::vector<QString> notes(pairing.pairs.size());
@@ -256,7 +254,7 @@ TrainingData readOpenFaceArkit(const QString &openFaceDir, const QString &arkitD
         const Track openFace = readTrack(files.openFacePath);
         const Track arkit = readTrack(files.arkitPath);
         if (std::abs(openFace.sampleCount() - arkit.sampleCount()) > align::kOutlierFrameDifference) {
-            notes[size_t(i)] = tr("left out as the paper's outlier (%1 OpenFace frames, %2 ARKit frames): %3")
+            notes[size_t(i)] = QCoreApplication::translate("aubs::train::TrainingData", "left out as the paper's outlier (%1 OpenFace frames, %2 ARKit frames): %3")
                                    .arg(openFace.sampleCount()).arg(arkit.sampleCount()).arg(files.key);
             return;
         }
@@ -268,7 +266,7 @@ TrainingData readOpenFaceArkit(const QString &openFaceDir, const QString &arkitD
         checkLength(p);
         const int invalid = openFace.invalidCount() + arkit.invalidCount();
         if (invalid > 0)
-            notes[size_t(i)] = tr("%1 invalid frames used as read (as the paper did): %2").arg(invalid).arg(files.key);
+            notes[size_t(i)] = QCoreApplication::translate("aubs::train::TrainingData", "%1 invalid frames used as read (as the paper did): %2").arg(invalid).arg(files.key);
         read[size_t(i)] = std::move(p);
     });
     for (size_t i = 0; i < read.size(); ++i) {
@@ -278,7 +276,7 @@ TrainingData readOpenFaceArkit(const QString &openFaceDir, const QString &arkitD
             data.pairs.push_back(std::move(*read[i]));
     }
     if (data.pairs.empty())
-        throw FileError(openFaceDir, tr("every pair is an outlier: nothing to train on"));
+        throw FileError(openFaceDir, QCoreApplication::translate("aubs::train::TrainingData", "every pair is an outlier: nothing to train on"));
     return data;
 }
 
@@ -302,11 +300,11 @@ SplitData takeSplit(TrainingData &&data, const Split &split, const QString &spli
             if (!byKey.contains(k))
                 missing << k;
             if (taken.contains(k))
-                throw FileError(splitPath, tr("key %1 is in two parts of the split").arg(k));
+                throw FileError(splitPath, QCoreApplication::translate("aubs::train::TrainingData", "key %1 is in two parts of the split").arg(k));
             taken.insert(k);
         }
     if (!missing.isEmpty())
-        throw FileError(splitPath, tr("names %1 recordings the data lacks (%2): %3%4")
+        throw FileError(splitPath, QCoreApplication::translate("aubs::train::TrainingData", "names %1 recordings the data lacks (%2): %3%4")
                                        .arg(missing.size())
                                        .arg(data.sources.join(QStringLiteral(", ")))
                                        .arg(missing.mid(0, 5).join(QStringLiteral(", ")))

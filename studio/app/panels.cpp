@@ -15,8 +15,18 @@
 #include "widgets/video/video_widget.h"
 
 #include <QCoreApplication>
+#include <QScrollArea>
 
 namespace aubs::studio {
+
+QWidget *inScrollArea(QWidget *panel, QWidget *parent)
+{
+    auto *area = new QScrollArea(parent);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    area->setWidget(panel);
+    return area;
+}
 
 const std::vector<PanelSpec> &panelSpecs()
 {
@@ -34,8 +44,8 @@ const std::vector<PanelSpec> &panelSpecs()
         panel<LagPanel>("lag", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Lag"), Qt::RightDockWidgetArea, "curves"),
         panel<MetricsPanel>("metrics", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Metrics"), Qt::LeftDockWidgetArea, "channels"),
         panel<DatasetPanel>("dataset", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Dataset"), Qt::RightDockWidgetArea, "curves"),
-        panel<LivePanel>("live", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Live"), Qt::LeftDockWidgetArea, "channels"),
-        panel<TrainingPanel>("training", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Training"), Qt::RightDockWidgetArea, "curves"),
+        scrollingPanel<LivePanel>("live", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Live"), Qt::LeftDockWidgetArea, "channels"),
+        scrollingPanel<TrainingPanel>("training", QT_TRANSLATE_NOOP("aubs::studio::Panels", "Training"), Qt::RightDockWidgetArea, "curves"),
     };
     return specs;
 }

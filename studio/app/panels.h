@@ -29,6 +29,16 @@ PanelSpec panel(const char *id, const char *title, Qt::DockWidgetArea area, cons
     return {id, title, area, tabifyWith, [](Session &s, QWidget *parent) -> QWidget * { return new Panel(s, parent); }};
 }
 
+// A panel taller than a dock leaves room for (a form, a table and a plot), in a scroll area: the
+// window's smallest height stays what the other panels need.
+QWidget *inScrollArea(QWidget *panel, QWidget *parent);
+template <class Panel>
+PanelSpec scrollingPanel(const char *id, const char *title, Qt::DockWidgetArea area, const char *tabifyWith = nullptr)
+{
+    return {id, title, area, tabifyWith,
+            [](Session &s, QWidget *parent) -> QWidget * { return inScrollArea(new Panel(s, nullptr), parent); }};
+}
+
 const std::vector<PanelSpec> &panelSpecs();
 QString panelTitle(const PanelSpec &spec);  // translated
 

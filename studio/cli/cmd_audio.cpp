@@ -22,7 +22,10 @@ namespace {
 
 using namespace aubs;
 
-QString tr(const char *text) { return QCoreApplication::translate("aubs::cli::audio", text); }
+// The translation context of this file's messages (lupdate reads it from the macro).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(aubs::cli::audio)
+};
 
 double dbOption(const QCommandLineParser &parser, const QString &name)
 {
@@ -31,7 +34,7 @@ double dbOption(const QCommandLineParser &parser, const QString &name)
     bool ok = false;
     const double v = parser.value(name).toDouble(&ok);
     if (!ok || v > 0.0 || v < audio::kSilenceDb)
-        throw cli::UsageError(tr("--%1 needs a level in dBFS between -120 and 0").arg(name));
+        throw cli::UsageError(Text::tr("--%1 needs a level in dBFS between -120 and 0").arg(name));
     return v;
 }
 
@@ -52,32 +55,32 @@ annotation::AnnotationSet speechSet(const QString &media, const annotation::Tier
 int run(const QStringList &args)
 {
     QCommandLineParser parser;
-    parser.addOption({QStringLiteral("in"), tr("The video or audio file."), QStringLiteral("FILE")});
-    parser.addOption({QStringLiteral("stream"), tr("The container's audio stream index (default: FFmpeg's best)."),
+    parser.addOption({QStringLiteral("in"), Text::tr("The video or audio file."), QStringLiteral("FILE")});
+    parser.addOption({QStringLiteral("stream"), Text::tr("The container's audio stream index (default: FFmpeg's best)."),
                       QStringLiteral("N")});
-    parser.addOption({QStringLiteral("loudness"), tr("Write time,rms_dbfs,momentary_lufs per 10 ms frame."),
+    parser.addOption({QStringLiteral("loudness"), Text::tr("Write time,rms_dbfs,momentary_lufs per 10 ms frame."),
                       QStringLiteral("OUT.csv")});
-    parser.addOption({QStringLiteral("vad"), tr("Write the voice activity as the tier \"speech\"."), QStringLiteral("OUT.eaf")});
-    parser.addOption({QStringLiteral("wav"), tr("Write the decoded stream as 32-bit float WAV."), QStringLiteral("OUT.wav")});
-    parser.addOption({QStringLiteral("onset-db"), tr("Voice activity onset level (default: from the file)."),
+    parser.addOption({QStringLiteral("vad"), Text::tr("Write the voice activity as the tier \"speech\"."), QStringLiteral("OUT.eaf")});
+    parser.addOption({QStringLiteral("wav"), Text::tr("Write the decoded stream as 32-bit float WAV."), QStringLiteral("OUT.wav")});
+    parser.addOption({QStringLiteral("onset-db"), Text::tr("Voice activity onset level (default: from the file)."),
                       QStringLiteral("dBFS")});
-    parser.addOption({QStringLiteral("release-db"), tr("Voice activity release level (default: onset - 6 dB)."),
+    parser.addOption({QStringLiteral("release-db"), Text::tr("Voice activity release level (default: onset - 6 dB)."),
                       QStringLiteral("dBFS")});
-    parser.addOption({QStringLiteral("json"), tr("Print the summary as JSON.")});
+    parser.addOption({QStringLiteral("json"), Text::tr("Print the summary as JSON.")});
     cli::parseOrExit(parser, QStringLiteral("audio"),
-                     tr("Measures the audio stream of FILE: overall RMS and peak level (dBFS), EBU R128 integrated loudness\n"
+                     Text::tr("Measures the audio stream of FILE: overall RMS and peak level (dBFS), EBU R128 integrated loudness\n"
                         "(LUFS) and loudness range (LU), and voice activity (energy with hysteresis). Times are on the\n"
                         "recording's clock: the stream's start relative to the video's first frame is added."),
                      args);
     const QString in = parser.value(QStringLiteral("in"));
     if (in.isEmpty())
-        throw cli::UsageError(tr("no --in FILE given (see --help)"));
+        throw cli::UsageError(Text::tr("no --in FILE given (see --help)"));
     int stream = -1;
     if (parser.isSet(QStringLiteral("stream"))) {
         bool ok = false;
         stream = parser.value(QStringLiteral("stream")).toInt(&ok);
         if (!ok || stream < 0)
-            throw cli::UsageError(tr("--stream needs a stream index >= 0"));
+            throw cli::UsageError(Text::tr("--stream needs a stream index >= 0"));
     }
     audio::VoiceActivityOptions vadOptions;
     vadOptions.onsetDb = dbOption(parser, QStringLiteral("onset-db"));
@@ -91,7 +94,7 @@ int run(const QStringList &args)
     audio::AudioDecoder decoder(in, stream);
     const audio::AudioStreamInfo &info = decoder.info();
     const auto progress = [&](double seconds) {
-        cli::reportProgress(qsizetype(seconds), qsizetype(std::max(info.duration, seconds)), tr("seconds measured"));
+        cli::reportProgress(qsizetype(seconds), qsizetype(std::max(info.duration, seconds)), Text::tr("seconds measured"));
         return true;
     };
     const audio::LoudnessFrames frames = audio::measureLoudness(decoder, progress);
@@ -132,21 +135,21 @@ int run(const QStringList &args)
         return cli::kExitOk;
     }
     cli::printLine(in);
-    cli::printLine(tr("  stream %1: %2, %3 Hz, %4 channels, %5 s, %6 ms after the video")
+    cli::printLine(Text::tr("  stream %1: %2, %3 Hz, %4 channels, %5 s, %6 ms after the video")
                        .arg(info.index).arg(info.codec).arg(info.sampleRate).arg(info.channels)
                        .arg(double(frames.samples) / info.sampleRate, 0, 'f', 3).arg(offset * 1000.0, 0, 'f', 1));
-    cli::printLine(tr("  level    RMS %1 dBFS, peak %2 dBFS").arg(frames.overallRmsDb, 0, 'f', 2).arg(frames.peakDb, 0, 'f', 2));
-    cli::printLine(tr("  R128     %1 LUFS integrated, range %2 LU").arg(frames.integratedLufs, 0, 'f', 2)
+    cli::printLine(Text::tr("  level    RMS %1 dBFS, peak %2 dBFS").arg(frames.overallRmsDb, 0, 'f', 2).arg(frames.peakDb, 0, 'f', 2));
+    cli::printLine(Text::tr("  R128     %1 LUFS integrated, range %2 LU").arg(frames.integratedLufs, 0, 'f', 2)
                        .arg(frames.loudnessRange, 0, 'f', 2));
-    cli::printLine(tr("  speech   %1 s in %2 intervals, %3 dBFS (onset %4, release %5 dBFS)")
+    cli::printLine(Text::tr("  speech   %1 s in %2 intervals, %3 dBFS (onset %4, release %5 dBFS)")
                        .arg(vad.speechSeconds(), 0, 'f', 2).arg(vad.intervals.size())
                        .arg(audio::meanSpeechDb(frames, vad), 0, 'f', 2).arg(vad.onsetDb, 0, 'f', 1)
                        .arg(vad.releaseDb, 0, 'f', 1));
     if (decoder.damagedPackets() > 0)
-        cli::printError(tr("aubs audio: %1: %2 damaged packets skipped").arg(in).arg(decoder.damagedPackets()));
+        cli::printError(Text::tr("aubs audio: %1: %2 damaged packets skipped").arg(in).arg(decoder.damagedPackets()));
     return cli::kExitOk;
 }
 
-const aubs::cli::CommandRegistration reg("audio", "speech loudness (RMS, EBU R128) and voice activity of a video's audio; decoded WAV", &run);
+const aubs::cli::CommandRegistration reg("audio", QT_TRANSLATE_NOOP("aubs::cli::Commands", "speech loudness (RMS, EBU R128) and voice activity of a video's audio; decoded WAV"), &run);
 
 }  // namespace

@@ -114,8 +114,8 @@ private slots:
         QTest::newRow("send: bad --to") << QStringList{QStringLiteral("send"), capture, QStringLiteral("--to"), QStringLiteral("nowhere")} << "HOST:PORT";
         QTest::newRow("send: port 70000") << QStringList{QStringLiteral("send"), capture, QStringLiteral("--to"), QStringLiteral("127.0.0.1:70000")} << "0 to 65535";
         QTest::newRow("record: no --out") << QStringList{QStringLiteral("record"), QStringLiteral("--duration"), QStringLiteral("1")} << "--out";
-        QTest::newRow("record: duration inf") << QStringList{QStringLiteral("record"), QStringLiteral("--duration"), QStringLiteral("inf"), QStringLiteral("--out"), QStringLiteral("x")} << "at most 86400";
-        QTest::newRow("record: duration -1") << QStringList{QStringLiteral("record"), QStringLiteral("--duration"), QStringLiteral("-1"), QStringLiteral("--out"), QStringLiteral("x")} << "positive";
+        QTest::newRow("record: duration inf") << QStringList{QStringLiteral("record"), QStringLiteral("--duration"), QStringLiteral("inf"), QStringLiteral("--out"), QStringLiteral("x")} << "expected a number in (0, 86400]";
+        QTest::newRow("record: duration -1") << QStringList{QStringLiteral("record"), QStringLiteral("--duration"), QStringLiteral("-1"), QStringLiteral("--out"), QStringLiteral("x")} << "expected a number in (0, 86400]";
         QTest::newRow("record: no camera") << QStringList{QStringLiteral("record"), QStringLiteral("--port"), QStringLiteral("0"), QStringLiteral("--duration"), QStringLiteral("1"), QStringLiteral("--out"), QDir::tempPath() + QStringLiteral("/aubs-no-camera-take"), QStringLiteral("--camera"), QStringLiteral("/dev/video-none")} << "cannot open the camera";
         QTest::newRow("unknown action") << QStringList{QStringLiteral("play")} << "expected 'send' or 'record'";
     }

@@ -103,13 +103,13 @@ private slots:
     {
         const QString whole = m_tmp.filePath(QStringLiteral("whole.pth")), killed = m_tmp.filePath(QStringLiteral("killed.pth"));
         QStringList args = trainArgs(m_pairs, whole, 30);
-        args << QStringLiteral("--patience") << QStringLiteral("100");
+        args[args.indexOf(QStringLiteral("--patience")) + 1] = QStringLiteral("100");  // a single-valued option is given once
         test::CliRun r = test::runAubs(args, 600000);
         QVERIFY2(r.exitCode == 0, r.err.constData());
 
         // The same run, killed (SIGKILL) once its second epoch is reported.
         QStringList killedArgs = trainArgs(m_pairs, killed, 30);
-        killedArgs << QStringLiteral("--patience") << QStringLiteral("100");
+        killedArgs[killedArgs.indexOf(QStringLiteral("--patience")) + 1] = QStringLiteral("100");
         QProcess p;
         p.start(QStringLiteral(AUBS_CLI), killedArgs);
         QByteArray seen;

@@ -1,5 +1,7 @@
 #include "widgets/curves/span_readout.h"
 
+#include "core/annotation/metrics_windows.h"
+
 #include "widgets/metrics/recording_evaluation.h"
 #include "widgets/session/session.h"
 #include "widgets/session/track_style.h"
@@ -62,7 +64,8 @@ QString SpanReadout::html(const Session &session, double a, double b, const QStr
     const double shift = gt ? gt->offsetSeconds : 0.0;
     for (metrics::PairedRecording &r : request->paired->recordings) {
         r.restrictToWindows = true;
-        r.windows = {metrics::Interval{std::min(a, b) - shift, std::max(a, b) - shift}};
+        // From A up to B, B excluded, as an annotation window.
+        r.windows = annotation::toMetricsIntervals({{std::min(a, b) - shift, std::max(a, b) - shift}});
     }
     const RecordingEvaluation evaluation = evaluateRecording(*request);
     h += QStringLiteral("<br><b>%1</b><table cellspacing=\"0\" cellpadding=\"2\"><tr><th align=\"left\">%2</th>"
