@@ -69,37 +69,6 @@
     </message>
 </context>
 <context>
-    <name>SpanReadout</name>
-    <message>
-        <source>curve</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>track</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Metrics of the span A–B (time mode)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>prediction</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>shape</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>frames</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>pooled</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
     <name>aubs</name>
     <message>
         <source>&apos;%1&apos; (column %2) and &apos;%3&apos; (column %4) are the same blend shape %5</source>
@@ -2152,6 +2121,37 @@ Predictions: %2</source>
     </message>
     <message>
         <source>Pearson r</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>aubs::SpanReadout</name>
+    <message>
+        <source>curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>track</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Metrics of the span A–B (time mode)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pooled</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -69,37 +69,6 @@
     </message>
 </context>
 <context>
-    <name>SpanReadout</name>
-    <message>
-        <source>curve</source>
-        <translation>カーブ</translation>
-    </message>
-    <message>
-        <source>track</source>
-        <translation>トラック</translation>
-    </message>
-    <message>
-        <source>Metrics of the span A–B (time mode)</source>
-        <translation>区間 A–B の指標（時刻モード）</translation>
-    </message>
-    <message>
-        <source>prediction</source>
-        <translation>予測</translation>
-    </message>
-    <message>
-        <source>shape</source>
-        <translation>シェイプ</translation>
-    </message>
-    <message>
-        <source>frames</source>
-        <translation>フレーム</translation>
-    </message>
-    <message>
-        <source>pooled</source>
-        <translation>全体</translation>
-    </message>
-</context>
-<context>
     <name>aubs</name>
     <message>
         <source>&apos;%1&apos; (column %2) and &apos;%3&apos; (column %4) are the same blend shape %5</source>
@@ -2154,6 +2123,37 @@ Predictions: %2</source>
     </message>
 </context>
 <context>
+    <name>aubs::SpanReadout</name>
+    <message>
+        <source>curve</source>
+        <translation>カーブ</translation>
+    </message>
+    <message>
+        <source>track</source>
+        <translation>トラック</translation>
+    </message>
+    <message>
+        <source>Metrics of the span A–B (time mode)</source>
+        <translation>区間 A–B の指標（時刻モード）</translation>
+    </message>
+    <message>
+        <source>prediction</source>
+        <translation>予測</translation>
+    </message>
+    <message>
+        <source>shape</source>
+        <translation>シェイプ</translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation>フレーム</translation>
+    </message>
+    <message>
+        <source>pooled</source>
+        <translation>全体</translation>
+    </message>
+</context>
+<context>
     <name>aubs::TimelineView</name>
     <message>
         <source>Drag to scrub. Shift+drag on the ruler: loop range. Ctrl+drag a track: shift it in time. Right-click a track for its offset, rate and file.</source>
@@ -3633,15 +3633,15 @@ targets, the ARKit shape each drives and which of the 52 none does. Exit 2 when 
     <name>aubs::cli::live</name>
     <message>
         <source>%1 expects a port number from 0 to 65535, got &apos;%2&apos;</source>
-        <translation>%1 には 0〜65535 のポート番号が必要ですが、'%2' でした</translation>
+        <translation>%1 には 0〜65535 のポート番号が必要ですが、&apos;%2&apos; でした</translation>
     </message>
     <message>
         <source>%1 expects an IPv4 or IPv6 address, got &apos;%2&apos;</source>
-        <translation>%1 には IPv4 か IPv6 のアドレスが必要ですが、'%2' でした</translation>
+        <translation>%1 には IPv4 か IPv6 のアドレスが必要ですが、&apos;%2&apos; でした</translation>
     </message>
     <message>
         <source>--to expects HOST:PORT, got &apos;%1&apos;</source>
-        <translation>--to には HOST:PORT が必要ですが、'%1' でした</translation>
+        <translation>--to には HOST:PORT が必要ですが、&apos;%1&apos; でした</translation>
     </message>
     <message>
         <source>Raw capture (datagrams back to back, as nc -ul writes them).</source>
@@ -3767,7 +3767,7 @@ aubs live record --port P --duration S --out DIR   ストリームからテイ�
     </message>
     <message>
         <source>expected &apos;send&apos; or &apos;record&apos; (see aubs live --help), got &apos;%1&apos;</source>
-        <translation>'send' か 'record' が必要ですが（aubs live --help を参照）、'%1' でした</translation>
+        <translation>&apos;send&apos; か &apos;record&apos; が必要ですが（aubs live --help を参照）、&apos;%1&apos; でした</translation>
     </message>
 </context>
 <context>
@@ -3797,7 +3797,7 @@ aubs live record --port P --duration S --out DIR   ストリームからテイ�
     </message>
     <message>
         <source>Print {&quot;train&quot;: [...], &quot;validation&quot;: [...], &quot;test&quot;: [...]}.</source>
-        <translation>{"train": [...], "validation": [...], "test": [...]} を表示します。</translation>
+        <translation>{&quot;train&quot;: [...], &quot;validation&quot;: [...], &quot;test&quot;: [...]} を表示します。</translation>
     </message>
     <message>
         <source>Splits recording keys into train, validation and test parts as the paper&apos;s code did:
@@ -3815,11 +3815,11 @@ generator=torch.Generator().manual_seed(42)) を正確に再現します（3,750
     </message>
     <message>
         <source>--seed expects a non-negative integer, got &apos;%1&apos;</source>
-        <translation>--seed には 0 以上の整数が必要ですが、'%1' でした</translation>
+        <translation>--seed には 0 以上の整数が必要ですが、&apos;%1&apos; でした</translation>
     </message>
     <message>
         <source>--by is recording or participant, got &apos;%1&apos;</source>
-        <translation>--by は recording か participant ですが、'%1' でした</translation>
+        <translation>--by は recording か participant ですが、&apos;%1&apos; でした</translation>
     </message>
     <message>
         <source>aubs split: ignored (no recording key in its name): %1</source>
@@ -3846,7 +3846,7 @@ generator=torch.Generator().manual_seed(42)) を正確に再現します（3,750
     </message>
     <message>
         <source>paper (random_split of the sorted keys, PyTorch&apos;s exactly), participant (no speaker in two parts) or a JSON file {&quot;train&quot;: [...], &quot;validation&quot;: [...], &quot;test&quot;: [...]} (aubs split --json).</source>
-        <translation>paper（並べたキーの random_split、PyTorch と完全に同じ）、participant（2 つの部分にまたがる話者なし）、または JSON ファイル {"train": [...], "validation": [...], "test": [...]}（aubs split --json）。</translation>
+        <translation>paper（並べたキーの random_split、PyTorch と完全に同じ）、participant（2 つの部分にまたがる話者なし）、または JSON ファイル {&quot;train&quot;: [...], &quot;validation&quot;: [...], &quot;test&quot;: [...]}（aubs split --json）。</translation>
     </message>
     <message>
         <source>Seed of the split (default 42, the paper&apos;s).</source>
@@ -3938,7 +3938,7 @@ generator=torch.Generator().manual_seed(42)) を正確に再現します（3,750
     </message>
     <message>
         <source>Run every configuration of this JSON file (an object of option overrides per entry of &quot;configs&quot;); --out is then a folder and each configuration writes &lt;name&gt;.pth there.</source>
-        <translation>この JSON ファイルのすべての構成を実行します（"configs" の各要素はオプションを上書きするオブジェクト）。このとき --out はフォルダーで、各構成はそこに &lt;name&gt;.pth を書きます。</translation>
+        <translation>この JSON ファイルのすべての構成を実行します（&quot;configs&quot; の各要素はオプションを上書きするオブジェクト）。このとき --out はフォルダーで、各構成はそこに &lt;name&gt;.pth を書きます。</translation>
     </message>
     <message>
         <source>The model to write: MODEL.pth, with MODEL.aubsmodel, MODEL.test-metrics.json and MODEL.test-predictions/ beside it.</source>
@@ -3950,19 +3950,19 @@ generator=torch.Generator().manual_seed(42)) を正確に再現します（3,750
     </message>
     <message>
         <source>--%1 expects a whole number of at least %2, got &apos;%3&apos;</source>
-        <translation>--%1 には %2 以上の整数が必要ですが、'%3' でした</translation>
+        <translation>--%1 には %2 以上の整数が必要ですが、&apos;%3&apos; でした</translation>
     </message>
     <message>
         <source>--%1 expects a number in [%2, %3), got &apos;%4&apos;</source>
-        <translation>--%1 には [%2, %3) の数が必要ですが、'%4' でした</translation>
+        <translation>--%1 には [%2, %3) の数が必要ですが、&apos;%4&apos; でした</translation>
     </message>
     <message>
         <source>--%1 expects a non-negative integer, got &apos;%2&apos;</source>
-        <translation>--%1 には 0 以上の整数が必要ですが、'%2' でした</translation>
+        <translation>--%1 には 0 以上の整数が必要ですが、&apos;%2&apos; でした</translation>
     </message>
     <message>
         <source>--%1 is one of %2, got &apos;%3&apos;</source>
-        <translation>--%1 は %2 のいずれかですが、'%3' でした</translation>
+        <translation>--%1 は %2 のいずれかですが、&apos;%3&apos; でした</translation>
     </message>
     <message>
         <source>give either --pairs DIR or both --openface-dir and --arkit-dir</source>
@@ -3970,7 +3970,7 @@ generator=torch.Generator().manual_seed(42)) を正確に再現します（3,750
     </message>
     <message>
         <source>--milestones expects epochs separated by commas, got &apos;%1&apos;</source>
-        <translation>--milestones にはカンマ区切りのエポックが必要ですが、'%1' でした</translation>
+        <translation>--milestones にはカンマ区切りのエポックが必要ですが、&apos;%1&apos; でした</translation>
     </message>
     <message>
         <source>reading the data</source>
@@ -4002,11 +4002,11 @@ generator=torch.Generator().manual_seed(42)) を正確に再現します（3,750
     </message>
     <message>
         <source>expected {&quot;configs&quot;: [{&quot;name&quot;: ..., option: value, ...}, ...]} with at least one configuration</source>
-        <translation>少なくとも 1 つの構成を持つ {"configs": [{"name": ..., option: value, ...}, ...]} が必要です</translation>
+        <translation>少なくとも 1 つの構成を持つ {&quot;configs&quot;: [{&quot;name&quot;: ..., option: value, ...}, ...]} が必要です</translation>
     </message>
     <message>
         <source>configs[%1] needs a &quot;name&quot; of its own, usable as a file name</source>
-        <translation>configs[%1] にはファイル名に使える独自の "name" が必要です</translation>
+        <translation>configs[%1] にはファイル名に使える独自の &quot;name&quot; が必要です</translation>
     </message>
     <message>
         <source>configs[%1].%2 must be a number or a string</source>

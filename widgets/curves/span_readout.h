@@ -16,7 +16,7 @@ namespace aubs {
 class Session;
 
 struct SpanReadout {
-    Q_DECLARE_TR_FUNCTIONS(SpanReadout)
+    Q_DECLARE_TR_FUNCTIONS(aubs::SpanReadout)
 public:
     // Rich text (an HTML table) for the cursors at a and b (either order) over channels.
     static QString html(const Session &session, double a, double b, const QStringList &channels);
