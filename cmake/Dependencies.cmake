@@ -34,6 +34,10 @@ endif()
 # without TINYGLTF_IMPLEMENTATION; the library holds it).
 find_package(TinyGLTF REQUIRED)
 
+# zlib (zlib1g-dev): the CRC-32 of the checkpoints core/train writes. Found here, at the top, so
+# that its imported target is seen wherever aubs_core is linked (the headless build included).
+find_package(ZLIB REQUIRED)
+
 # Zip archives (PyTorch checkpoints) are read with minizip (libminizip-dev).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)

@@ -11,5 +11,4 @@ target_sources(aubs_core PRIVATE
   sweep_table.cpp
   json_file.cpp)
 # The checkpoint writer's CRC-32 (zlib1g-dev, in scripts/install-deps.sh).
-find_package(ZLIB REQUIRED)
 target_link_libraries(aubs_core PRIVATE ZLIB::ZLIB)
