@@ -3,6 +3,9 @@
 // developers and CI have.
 
 #include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QString>
 #include <QTest>
 
@@ -21,6 +24,15 @@ inline QString sharedPath(const QString &relative)
         return {};
     const QString p = shared.filePath(relative);
     return QFileInfo::exists(p) ? p : QString();
+}
+
+// The JSON object in a file, or an empty object when it cannot be read (the caller's checks fail).
+inline QJsonObject readJsonObject(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return QJsonDocument::fromJson(f.readAll()).object();
 }
 
 // CI sets CI=true: there every requirement of a test (data, OpenGL, a sound server, Slurm) must

@@ -16,18 +16,6 @@
 using aubs::test::runAubs;
 using aubs::test::SlurmCluster;
 
-namespace {
-
-QJsonObject readJson(const QString &path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return QJsonDocument::fromJson(f.readAll()).object();
-}
-
-}  // namespace
-
 class TestSlurm : public QObject {
     Q_OBJECT
     std::unique_ptr<SlurmCluster> m_cluster;
@@ -108,10 +96,10 @@ private slots:
         QCOMPARE(m_cluster->waitFor(merge, 180000), QStringLiteral("COMPLETED"));
         QCOMPARE(m_cluster->waitFor(array, 1000), QStringLiteral("COMPLETED"));
         for (int k = 1; k <= 4; ++k) {
-            const QJsonObject part = readJson(m_data + QStringLiteral("/parts/part-%1.json").arg(k));
+            const QJsonObject part = aubs::test::readJsonObject(m_data + QStringLiteral("/parts/part-%1.json").arg(k));
             QCOMPARE(part.value(QStringLiteral("recordings")).toArray().size(), 6);  // round robin: 24 / 4
         }
-        compareResults(readJson(m_data + QStringLiteral("/merged.json")), readJson(m_whole));
+        compareResults(aubs::test::readJsonObject(m_data + QStringLiteral("/merged.json")), aubs::test::readJsonObject(m_whole));
     }
 
     void aFailedShardRerunAloneRejoins()
@@ -130,7 +118,7 @@ private slots:
         const QString rerun = submitMetrics(QStringLiteral("2"), QStringLiteral("parts"), QStringLiteral("4"));
         const QString merge = submitMerge(rerun, QStringLiteral("parts"), QStringLiteral("rejoined.json"));
         QCOMPARE(m_cluster->waitFor(merge, 120000), QStringLiteral("COMPLETED"));
-        compareResults(readJson(m_data + QStringLiteral("/rejoined.json")), readJson(m_whole));
+        compareResults(aubs::test::readJsonObject(m_data + QStringLiteral("/rejoined.json")), aubs::test::readJsonObject(m_whole));
     }
 
     void cleanupTestCase() { m_cluster.reset(); }  // cancels every job, stops the daemons

@@ -37,13 +37,6 @@ QStringList trainArgs(const QString &pairs, const QString &out, int epochs)
             QStringLiteral("--jobs"), QStringLiteral("2")};
 }
 
-QJsonObject readJson(const QString &path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return QJsonDocument::fromJson(f.readAll()).object();
-}
 
 }  // namespace
 
@@ -76,7 +69,7 @@ private slots:
         QVERIFY2(epochLines >= 1 && epochLines <= epochs, r.out.constData());
         QVERIFY2(r.err.contains("35 train"), r.err.constData());  // the paper's split of 50: 35 / 5 / 10
 
-        const QJsonObject manifest = readJson(m_tmp.filePath(QStringLiteral("model/GRUNetPack_RMSELoss_teacher.aubsmodel")));
+        const QJsonObject manifest = aubs::test::readJsonObject(m_tmp.filePath(QStringLiteral("model/GRUNetPack_RMSELoss_teacher.aubsmodel")));
         const QJsonObject training = manifest.value(QLatin1String("training")).toObject();
         const QJsonObject test = training.value(QLatin1String("test_metrics")).toObject();
         qInfo("teacher: %d epochs, kept %d, test R2 %.4f RMSE %.4f precision %.3f recall %.3f, %.1f s", epochLines,
